@@ -49,10 +49,12 @@ std::string ValidationReport::summary() const {
 
 namespace {
 
-// Per location, which of its four edges leave it, enter it, and can be traversed: one pass over
-// the map's packed edge states, so that the checks below touch one byte per cell and neighbour.
+// Per location, which of its four edges leave it, enter it, and can be traversed, and the pairs
+// of neighbours without exactly one direction: one row-major pass over the map's packed edge
+// states, so that the checks below touch one byte per cell and neighbour.
 struct EdgeMasks {
   std::vector<std::uint8_t> out, in, steps;  // bit d set: the edge towards Direction d
+  std::vector<std::pair<Index, Index>> undirected;  // (west or north cell, its neighbour)
 };
 
 std::uint8_t bit(Direction d) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(d)); }
@@ -60,17 +62,23 @@ std::uint8_t bit(Direction d) { return static_cast<std::uint8_t>(1u << static_ca
 EdgeMasks edge_masks(const Structure& s, const Map& map) {
   const std::size_t n = s.cell_count();
   EdgeMasks m{std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 0),
-              std::vector<std::uint8_t>(n, 0)};
-  for_each_adjacent_pair(s, [&](Index a, Index b) {
-    // a is west or north of b.
-    const bool horizontal = b == a + 1 && s.cell(a).row == s.cell(b).row;
-    const EdgeState state = horizontal ? map.east_state(a) : map.south_state(a);
-    const Direction a_to_b = horizontal ? Direction::east : Direction::south;
+              std::vector<std::uint8_t>(n, 0), {}};
+  const auto record = [&](Index a, Index b, EdgeState state, Direction a_to_b) {
     const Direction b_to_a = opposite(a_to_b);
     if (state == EdgeState::forward) m.out[a] |= bit(a_to_b), m.in[b] |= bit(b_to_a);
-    if (state == EdgeState::backward) m.out[b] |= bit(b_to_a), m.in[a] |= bit(a_to_b);
+    else if (state == EdgeState::backward) m.out[b] |= bit(b_to_a), m.in[a] |= bit(a_to_b);
+    else m.undirected.emplace_back(a, b);
     if (s.traversable(a, b)) m.steps[a] |= bit(a_to_b), m.steps[b] |= bit(b_to_a);
-  });
+  };
+  const std::uint32_t rows = s.rows(), cols = s.cols();
+  for (std::uint32_t r = 0; r < rows; ++r)
+    for (std::uint32_t c = 0; c < cols; ++c) {
+      const Index a = r * cols + c;
+      if (!s.is_location(a)) continue;
+      if (c + 1 < cols && s.is_location(a + 1)) record(a, a + 1, map.east_state(a), Direction::east);
+      if (r + 1 < rows && s.is_location(a + cols))
+        record(a, a + cols, map.south_state(a), Direction::south);
+    }
   return m;
 }
 
@@ -105,34 +113,37 @@ class Validator {
   std::string at(Index i) const { return format_cell(s_, i); }
 
   void check_every_edge_directed() {
-    for_each_adjacent_pair(s_, [&](Index a, Index b) {
-      if (map_.is_directed(a, b)) return;
+    for (const auto& [a, b] : masks_.undirected)
       add(Property::every_edge_directed, {a, b},
           fmt::format("the edge to its neighbour {} {}", at(b),
                       map_.is_conflicting(a, b) ? "is given in both directions"
                                                 : "has no direction"));
-    });
   }
 
   // Kahn's algorithm (1962) over all directed edges; what it cannot order lies on or behind a
   // cycle. One cycle is then extracted by walking predecessors among the unordered locations.
+  // The ready locations are kept on a stack, not in a queue: any order is a topological order,
+  // and depth first stays among nearby cells, where a breadth-first wave across a 4096-wide grid
+  // touches a different memory page at every step.
   void check_acyclic() {
     std::vector<std::uint8_t> in_degree(n_, 0);
-    std::vector<Index> queue;
-    queue.reserve(s_.location_count());
+    std::vector<Index> ready;
     for (Index i = 0; i < n_; ++i) {
       if (!s_.is_location(i)) continue;
       in_degree[i] = static_cast<std::uint8_t>(std::popcount(masks_.in[i]));
-      if (in_degree[i] == 0) queue.push_back(i);
+      if (in_degree[i] == 0) ready.push_back(i);
     }
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const Index u = queue[head];
+    std::size_t ordered = 0;
+    while (!ready.empty()) {
+      const Index u = ready.back();
+      ready.pop_back();
+      ++ordered;
       for_each_direction(masks_.out[u], [&](Direction d) {
         const Index v = step(u, d);
-        if (--in_degree[v] == 0) queue.push_back(v);
+        if (--in_degree[v] == 0) ready.push_back(v);
       });
     }
-    if (queue.size() == s_.location_count()) return;
+    if (ordered == s_.location_count()) return;
     // Every unordered location has an unordered predecessor: walk back until a repeat.
     Index u = no_index;
     for (Index i = 0; i < n_ && u == no_index; ++i)
@@ -156,7 +167,7 @@ class Validator {
     std::string text;
     for (const Index c : cycle) text += at(c) + " -> ";
     text += at(cycle.front());
-    const std::size_t stuck = s_.location_count() - queue.size();
+    const std::size_t stuck = s_.location_count() - ordered;
     add(Property::acyclic, cycle,
         fmt::format("directed cycle {} ({} location{} lie on or behind cycles)", text, stuck, stuck == 1 ? "" : "s"));
   }
@@ -176,18 +187,20 @@ class Validator {
     }
   }
 
-  // Breadth-first search along traversable directed edges, forwards from the start or backwards
-  // from all exits. Returns the visited flags.
+  // Search along traversable directed edges, forwards from the start or backwards from all
+  // exits (depth first, for the memory locality explained at check_acyclic). Returns the
+  // visited flags.
   std::vector<std::uint8_t> traversable_search(const std::vector<Index>& sources, bool backwards) {
     std::vector<std::uint8_t> seen(n_, 0);
-    std::vector<Index> queue(sources);
+    std::vector<Index> stack(sources);
     for (const Index v : sources) seen[v] = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const Index u = queue[head];
+    while (!stack.empty()) {
+      const Index u = stack.back();
+      stack.pop_back();
       const auto moves = static_cast<std::uint8_t>(masks_.steps[u] & (backwards ? masks_.in[u] : masks_.out[u]));
       for_each_direction(moves, [&](Direction d) {
         const Index v = step(u, d);
-        if (!seen[v]) seen[v] = 1, queue.push_back(v);
+        if (!seen[v]) seen[v] = 1, stack.push_back(v);
       });
     }
     return seen;
