@@ -2,15 +2,15 @@
 
 # bench/validator_scaling.cpp: the shared validator and the map JSON on large maps (issue 2).
 add_executable(validator-scaling validator_scaling.cpp)
-target_link_libraries(validator-scaling PRIVATE termes_core termes_warnings)
+target_link_libraries(validator-scaling PRIVATE termes_core CLI11::CLI11 termes_warnings)
 
 # bench/sim: the Sec. 8 experiment (transition probabilities and the construction simulator).
 add_executable(simulation-experiment sim/simulation_experiment.cpp)
 target_link_libraries(simulation-experiment PRIVATE termes_bfd CLI11::CLI11 termes_warnings)
 
 # bench/bfd_scaling.cpp: the BFD compilers on flat squares against the targets (docs/results.md).
-add_executable(bfd_scaling bfd_scaling.cpp)
-target_link_libraries(bfd_scaling PRIVATE termes_bfd termes_warnings)
+add_executable(bfd-scaling bfd_scaling.cpp)
+target_link_libraries(bfd-scaling PRIVATE termes_bfd CLI11::CLI11 termes_warnings)
 
 # termes-bench (issue 7): the scaling library in bench/scaling/ (its front end is
 # apps/termes-bench/); the fig4 plot script and the recorded results live in bench/ and

@@ -1,8 +1,8 @@
-// bfd_scaling: the BFD compilers (Sec. 6) on flat n x n squares (Fig. 4.A), against the targets of
+// bfd-scaling: the BFD compilers (Sec. 6) on flat n x n squares (Fig. 4.A), against the targets of
 // the BFD issue. Every map is checked by the shared validator; times are wall-clock and process
 // CPU seconds of Compiler::compile alone (no validation), medians of --runs runs.
 //
-//   bfd_scaling [--runs K] [CASE ...]    CASE: planar, planar-4096, bfd, bfd0, ratio (default: all)
+//   bfd-scaling [--runs K] [CASE ...]    CASE: planar, planar-4096, bfd, bfd0, ratio (default: all)
 //
 //   planar       bfd-planar on 250^2 ... 2000^2: seconds and the log-log slope
 //   planar-4096  bfd-planar on 4096^2 (16.7 M locations): seconds and peak memory per location
@@ -12,16 +12,17 @@
 //                (1000^2 and 4096^2), both measured in this process
 //
 // Peak memory is the process's peak resident set (getrusage) right after the 4096^2 compilation,
-// before validation; run `bfd_scaling planar-4096` alone for a clean figure.
+// before validation; run `bfd-scaling planar-4096` alone for a clean figure.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "bfd/disassembly.hpp"
 #include "bfd/registry.hpp"
@@ -174,24 +175,20 @@ void ratio(const std::vector<std::uint32_t>& sizes, int runs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"The BFD compilers on flat squares against the targets of their issue "
+               "(docs/results.md)"};
   int runs = 5;
-  std::vector<std::string> cases;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--runs" && i + 1 < argc) {
-      runs = std::max(1, std::atoi(argv[++i]));
-    } else if (arg == "planar" || arg == "planar-4096" || arg == "bfd" || arg == "bfd0" ||
-               arg == "ratio") {
-      cases.push_back(arg);
-    } else {
-      std::fprintf(stderr,
-                   "usage: bfd_scaling [--runs K] [planar|planar-4096|bfd|bfd0|ratio ...]\n"
-                   "unknown argument: %s\n",
-                   arg.c_str());
-      return 2;
-    }
-  }
-  if (cases.empty()) cases = {"planar-4096", "planar", "bfd", "bfd0", "ratio"};
+  std::vector<std::string> cases{"planar-4096", "planar", "bfd", "bfd0", "ratio"};
+  app.add_option("--runs", runs, "runs per size; the median is reported")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("cases", cases,
+                 "planar: bfd-planar 250^2..2000^2; planar-4096: bfd-planar on 4096^2 and its "
+                 "peak memory; bfd: 250^2..1000^2; bfd0: up to 10^5 locations; ratio: "
+                 "bfd-planar / one plain breadth-first traversal")
+      ->check(CLI::IsMember({"planar", "planar-4096", "bfd", "bfd0", "ratio"}))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
   try {
     for (const std::string& c : cases) {
       if (c == "planar") {
@@ -212,7 +209,7 @@ int main(int argc, char** argv) {
       }
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "bfd_scaling: %s\n", e.what());
+    std::fprintf(stderr, "bfd-scaling: %s\n", e.what());
     return 1;
   }
   return 0;

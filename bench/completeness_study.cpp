@@ -6,8 +6,8 @@
 //   completeness-study [--class NAME] [--samples K] [--seed S]
 // Classes: 3x3 (every 3 x 3 grid, heights 1..3, every start, every corner exit: 629,856
 // structures), 3x4 (heights 1..2, every start and corner exit), random4 / random5 (K random 4 x 4
-// / 5 x 5 grids, heights 1..3, random start, random corner exit) and holes5 (5 x 5 with holes,
-// random start and exit). Prints counts, rates and the smallest structures on which each greedy
+// / 5 x 5 grids, heights 1..3, random start, random corner exit), holes5 (5 x 5 with holes,
+// random start and exit) and exits5 (5 x 5 with holes, random start, two or three exits). Prints counts, rates and the smallest structures on which each greedy
 // policy fails although a map exists.
 #include <algorithm>
 #include <chrono>
@@ -104,7 +104,16 @@ void exhaustive(std::uint32_t rows, std::uint32_t cols, Height max_h, Tally& tal
   }
 }
 
-void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, bool holes, Tally& tally) {
+enum class Exits { corner, anywhere, several };
+
+bool between_two_neighbours(const Structure& s, Index i) {
+  const auto present = [&](Direction d) { return s.neighbour(i, d) != no_index; };
+  return (present(Direction::north) && present(Direction::south)) ||
+         (present(Direction::east) && present(Direction::west));
+}
+
+void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, Exits exits, Tally& tally) {
+  const bool holes = exits != Exits::corner;
   Random random(seed);
   for (std::uint64_t k = 0; k < samples; ++k) {
     Structure s(n, n);
@@ -115,14 +124,28 @@ void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, bool ho
       if (s.is_location(i)) locations.push_back(i);
     if (locations.size() < 2) continue;
     const Index start = locations[random.below(locations.size())];
-    Index exit = start;
-    if (holes) {
-      while (exit == start) exit = locations[random.below(locations.size())];
-    } else {
-      while (exit == start) exit = s.index(corners(n, n)[random.below(4)]);
-    }
     s.set_start(start);
-    s.add_exit(exit);
+    if (exits != Exits::several) {
+      Index exit = start;
+      while (exit == start)
+        exit = exits == Exits::corner ? s.index(corners(n, n)[random.below(4)])
+                                      : locations[random.below(locations.size())];
+      s.add_exit(exit);
+    } else {
+      // Two or three exits, drawn among the locations that can be exits at all (no two
+      // opposite neighbours: Property 2 at an exit), or nearly every structure would only
+      // exercise that certificate.
+      std::vector<Index> candidates;
+      for (const Index i : locations)
+        if (i != start && !between_two_neighbours(s, i)) candidates.push_back(i);
+      const std::size_t wanted = 2 + random.below(2);
+      if (candidates.size() < wanted) continue;
+      for (std::size_t e = 0; e < wanted; ++e) {
+        const std::size_t k = e + random.below(candidates.size() - e);
+        std::swap(candidates[e], candidates[k]);
+        s.add_exit(candidates[e]);
+      }
+    }
     study(s, tally);
   }
 }
@@ -133,8 +156,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Completeness study: how often breadth-first disassembly fails on buildable structures"};
   std::string class_name = "3x3";
   std::uint64_t samples = 20000, seed = 1;
-  app.add_option("--class", class_name, "3x3, 3x4, random4, random5 or holes5")
-      ->check(CLI::IsMember({"3x3", "3x4", "random4", "random5", "holes5"}))
+  app.add_option("--class", class_name, "3x3, 3x4, random4, random5, holes5 or exits5")
+      ->check(CLI::IsMember({"3x3", "3x4", "random4", "random5", "holes5", "exits5"}))
       ->capture_default_str();
   app.add_option("--samples", samples, "structures for the random classes")->capture_default_str();
   app.add_option("--seed", seed, "seed for the random classes")->capture_default_str();
@@ -144,9 +167,10 @@ int main(int argc, char** argv) {
   Tally tally;
   if (class_name == "3x3") exhaustive(3, 3, 3, tally);
   else if (class_name == "3x4") exhaustive(3, 4, 2, tally);
-  else if (class_name == "random4") sampled(4, samples, seed, false, tally);
-  else if (class_name == "random5") sampled(5, samples, seed, false, tally);
-  else sampled(5, samples, seed, true, tally);
+  else if (class_name == "random4") sampled(4, samples, seed, Exits::corner, tally);
+  else if (class_name == "random5") sampled(5, samples, seed, Exits::corner, tally);
+  else if (class_name == "holes5") sampled(5, samples, seed, Exits::anywhere, tally);
+  else sampled(5, samples, seed, Exits::several, tally);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 

@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <exception>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "termes/compiler.hpp"
 #include "termes/generators.hpp"
@@ -29,12 +29,7 @@ double median_seconds(int repetitions, F&& f) {
   return times[times.size() / 2];
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::uint32_t> sides;
-  for (int i = 1; i < argc; ++i) sides.push_back(static_cast<std::uint32_t>(std::atoi(argv[i])));
-  if (sides.empty()) sides = {1024, 4096};
+void measure(const std::vector<std::uint32_t>& sides) {
   for (const std::uint32_t n : sides) {
     for (const termes::Family family : {termes::Family::flat, termes::Family::random_buildable}) {
       const termes::GeneratedStructure g = termes::generate(family, {n, 1, 7});
@@ -58,6 +53,22 @@ int main(int argc, char** argv) {
           static_cast<double>(termes::peak_rss_kb()) / 1024.0);
       std::fflush(stdout);
     }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The shared validator and the map JSON reader/writer on large flat and random "
+               "buildable squares (medians of 3 validations)"};
+  std::vector<std::uint32_t> sides{1024, 4096};
+  app.add_option("sides", sides, "square sides")->check(CLI::Range(2u, 65536u))->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    measure(sides);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "validator-scaling: %s\n", e.what());
+    return 1;
   }
   return 0;
 }

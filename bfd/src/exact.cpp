@@ -2,6 +2,7 @@
 // full certificates, then a complete search over removal orders.
 #include "bfd/exact.hpp"
 
+#include <limits>
 #include <queue>
 #include <stdexcept>
 
@@ -27,10 +28,16 @@ namespace {
 
 // Candidates farthest from the start first (breadth-first distance along traversable steps),
 // first come first served among equals. Removing the far side first keeps the unremoved part
-// compact around the start, which is what must stay connected.
+// compact around the start, which is what must stay connected. The exits come before
+// everything: an exit must be removed before each of its neighbours, and moving the exits to
+// the front of a valid order keeps it valid (docs/compilers.md, "Exits first"); an exit near
+// the start that waited its turn by distance would block its neighbours and, with several
+// exits, made this policy fail on 42% of the buildable 5 x 5 structures of the study.
 class FarthestFromStartFrontier {
  public:
-  explicit FarthestFromStartFrontier(const Structure& s) : distance_(distances_from_start(s)) {}
+  explicit FarthestFromStartFrontier(const Structure& s) : distance_(distances_from_start(s)) {
+    for (const Index e : s.exits()) distance_[e] = std::numeric_limits<std::uint32_t>::max();
+  }
   void push(Index v) { heap_.push({distance_[v], -static_cast<std::int64_t>(pushed_++), v}); }
   Index pop() {
     const Index v = heap_.top().location;

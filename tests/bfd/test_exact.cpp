@@ -86,6 +86,23 @@ TEST_CASE("exact compiles the buildable structures on which Alg. 1 gets stuck", 
   }
 }
 
+TEST_CASE("the farthest-first greedy removes every exit before anything else", "[exact]") {
+  // Found by `completeness-study --class exits5`: the exit at (1,0) is the nearest location to
+  // the start's side of the structure; ordered by distance alone it waited, its neighbours were
+  // removed first, and the greedy got stuck (42% of that class's buildable structures).
+  const Structure s = parse_structure(".  .  .  .  3E\n"
+                                      "3E .  2  3  3\n"
+                                      "3  .  3  .  3S\n"
+                                      "2  1  2  .  3\n"
+                                      ".  2  3  3  3E\n",
+                                      "test");
+  REQUIRE(brute_force_map(s).has_value());
+  const CompileResult r =
+      bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::farthest_from_start);
+  REQUIRE(r.status == CompileStatus::map);
+  CHECK(validate_map(s, *r.map).valid());
+}
+
 TEST_CASE("exact takes bfd-planar's map when Alg. 1 succeeds", "[exact]") {
   const GeneratedStructure g = generate(Family::random_buildable, {30, 2, 7});
   const CompileResult planar = run_compiler(compiler("bfd-planar"), g.structure);
