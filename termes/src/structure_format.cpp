@@ -24,7 +24,13 @@ struct Token {
 
 class StructureParser {
  public:
-  StructureParser(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  StructureParser(std::string_view text, const std::string& file) : text_(text), file_(file) {
+    // Some editors start UTF-8 files with a byte order mark; it is not part of the grid, and
+    // editors do not show it, so columns are counted after it.
+    constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+    if (text_.substr(0, byte_order_mark.size()) == byte_order_mark)
+      text_.remove_prefix(byte_order_mark.size());
+  }
 
   Structure parse() {
     std::size_t line_number = 0;

@@ -49,6 +49,14 @@ TEST_CASE("separators: spaces, tabs, commas and CRLF line ends", "[format]") {
   CHECK(s.is_exit(s.index(1, 2)));
 }
 
+TEST_CASE("a UTF-8 byte order mark before the grid is skipped; columns count after it",
+          "[format]") {
+  CHECK(parse_structure("\xEF\xBB\xBF" "1S 1E\n", "x") == parse_structure("1S 1E\n", "x"));
+  const InputError e = parse_error("\xEF\xBB\xBF" "1S x 1E\n");
+  CHECK(e.line() == 1);
+  CHECK(e.column() == 4);
+}
+
 TEST_CASE("short rows are padded with no location, 0 and . are no location", "[format]") {
   const Structure s = parse_structure("1S 1 1 1\n0 1E\n.\n", "x");
   REQUIRE(s.rows() == 3);
