@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "bfd_variants.hpp"
+#include "support/random_structure.hpp"
 #include "termes/generators.hpp"
 #include "termes/random.hpp"
 
@@ -71,6 +72,20 @@ TEST_CASE("the three BFD variants agree on random structures", "[bfd][agreement]
   // Both outcomes occur, so both paths are compared.
   CHECK(tally.maps > 50);
   CHECK(tally.undecided > 50);
+}
+
+TEST_CASE("the three BFD variants agree on structures with two or three possible exits",
+          "[bfd][agreement][exits]") {
+  Random random(77);
+  Tally tally;
+  for (int k = 0; k < 3000; ++k) {
+    const auto rows = static_cast<std::uint32_t>(random.between(3, 5));
+    const auto cols = static_cast<std::uint32_t>(random.between(3, 6));
+    require_identical(termes::testing::random_structure_with_several_exits(random, rows, cols, 5),
+                      tally);
+  }
+  CHECK(tally.maps > 20);
+  CHECK(tally.undecided > 20);
 }
 
 TEST_CASE("random smooth terrains of moderate size: identical maps", "[bfd][agreement]") {

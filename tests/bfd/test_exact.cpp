@@ -152,6 +152,30 @@ TEST_CASE("exact agrees with the oracle and both CSP compilers on random small s
   }
 }
 
+TEST_CASE("exact agrees with the oracle and both CSP compilers on structures with two or three "
+          "exits, and the greedy phase's maps are valid", "[exact][exits]") {
+  Random random(2026);
+  int buildable = 0, greedy_maps = 0;
+  for (int round = 0; round < 4000; ++round) {
+    const auto cols = static_cast<std::uint32_t>(random.between(3, 5));
+    const Structure s = termes::testing::random_structure_with_several_exits(random, 4, cols, 5);
+    const std::string problem = check_against_oracle(s);
+    if (!problem.empty()) FAIL(problem);
+    if (!brute_force_map(s)) continue;
+    ++buildable;
+    const CompileResult greedy =
+        bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::farthest_from_start);
+    if (!greedy.map) continue;
+    ++greedy_maps;
+    INFO(format_structure(s));
+    CHECK(validate_map(s, *greedy.map).valid());
+  }
+  CHECK(buildable > 100);
+  // The farthest-first greedy takes the exits first and so rarely gets stuck here (measured on
+  // 5 x 5: 1.3% of the buildable structures); breadth-first order fails on about 15%.
+  CHECK(greedy_maps * 10 >= buildable * 9);
+}
+
 TEST_CASE("the search's pruning changes no verdict: safe leaf moves and the memo", "[exact]") {
   Random random(5);
   int compared = 0;
