@@ -49,7 +49,7 @@ TEST_CASE("separators: spaces, tabs, commas and CRLF line ends", "[format]") {
   CHECK(s.is_exit(s.index(1, 2)));
 }
 
-TEST_CASE("a UTF-8 byte order mark before the grid is skipped; columns count after it",
+TEST_CASE("a UTF-8 byte order mark before the grid is skipped, and columns count after it",
           "[format]") {
   CHECK(parse_structure("\xEF\xBB\xBF" "1S 1E\n", "x") == parse_structure("1S 1E\n", "x"));
   const InputError e = parse_error("\xEF\xBB\xBF" "1S x 1E\n");
