@@ -106,12 +106,6 @@ void exhaustive(std::uint32_t rows, std::uint32_t cols, Height max_h, Tally& tal
 
 enum class Exits { corner, anywhere, several };
 
-bool between_two_neighbours(const Structure& s, Index i) {
-  const auto present = [&](Direction d) { return s.neighbour(i, d) != no_index; };
-  return (present(Direction::north) && present(Direction::south)) ||
-         (present(Direction::east) && present(Direction::west));
-}
-
 void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, Exits exits, Tally& tally) {
   const bool holes = exits != Exits::corner;
   Random random(seed);
@@ -137,7 +131,7 @@ void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, Exits e
       // exercise that certificate.
       std::vector<Index> candidates;
       for (const Index i : locations)
-        if (i != start && !between_two_neighbours(s, i)) candidates.push_back(i);
+        if (i != start && !s.between_two_neighbours(i)) candidates.push_back(i);
       const std::size_t wanted = 2 + random.below(2);
       if (candidates.size() < wanted) continue;
       for (std::size_t e = 0; e < wanted; ++e) {

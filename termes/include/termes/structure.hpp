@@ -89,6 +89,14 @@ class Structure {
     return (n != no_index && heights_[n] != 0) ? n : no_index;
   }
 
+  // True iff i has neighbouring locations on two opposite sides (west and east, or north and
+  // south). Such a location cannot be an exit: it would receive from both sides (Property 2).
+  bool between_two_neighbours(Index i) const {
+    const auto present = [&](Direction d) { return neighbour(i, d) != no_index; };
+    return (present(Direction::west) && present(Direction::east)) ||
+           (present(Direction::north) && present(Direction::south));
+  }
+
   // Robots can step between two neighbouring locations iff their heights differ by at most one.
   bool traversable(Index a, Index b) const {
     const Height ha = heights_[a], hb = heights_[b];
