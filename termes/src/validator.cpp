@@ -50,8 +50,8 @@ std::string ValidationReport::summary() const {
 namespace {
 
 // Per location, which of its four edges leave it, enter it, and can be traversed, and the pairs
-// of neighbours without exactly one direction: one row-major pass over the map's packed edge
-// states, so that the checks below touch one byte per cell and neighbour.
+// of neighbours without exactly one direction: one pass over the map's packed edge states, so
+// that the checks below touch one byte per cell and neighbour.
 struct EdgeMasks {
   std::vector<std::uint8_t> out, in, steps;  // bit d set: the edge towards Direction d
   std::vector<std::pair<Index, Index>> undirected;  // (west or north cell, its neighbour)
@@ -63,22 +63,18 @@ EdgeMasks edge_masks(const Structure& s, const Map& map) {
   const std::size_t n = s.cell_count();
   EdgeMasks m{std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 0),
               std::vector<std::uint8_t>(n, 0), {}};
-  const auto record = [&](Index a, Index b, EdgeState state, Direction a_to_b) {
+  // a is west or north of b; with a single column, b == a + 1 is the south neighbour.
+  const bool has_east_neighbours = s.cols() > 1;
+  for_each_adjacent_pair(s, [&](Index a, Index b) {
+    const bool horizontal = has_east_neighbours && b == a + 1;
+    const EdgeState state = horizontal ? map.east_state(a) : map.south_state(a);
+    const Direction a_to_b = horizontal ? Direction::east : Direction::south;
     const Direction b_to_a = opposite(a_to_b);
     if (state == EdgeState::forward) m.out[a] |= bit(a_to_b), m.in[b] |= bit(b_to_a);
     else if (state == EdgeState::backward) m.out[b] |= bit(b_to_a), m.in[a] |= bit(a_to_b);
     else m.undirected.emplace_back(a, b);
     if (s.traversable(a, b)) m.steps[a] |= bit(a_to_b), m.steps[b] |= bit(b_to_a);
-  };
-  const std::uint32_t rows = s.rows(), cols = s.cols();
-  for (std::uint32_t r = 0; r < rows; ++r)
-    for (std::uint32_t c = 0; c < cols; ++c) {
-      const Index a = r * cols + c;
-      if (!s.is_location(a)) continue;
-      if (c + 1 < cols && s.is_location(a + 1)) record(a, a + 1, map.east_state(a), Direction::east);
-      if (r + 1 < rows && s.is_location(a + cols))
-        record(a, a + cols, map.south_state(a), Direction::south);
-    }
+  });
   return m;
 }
 

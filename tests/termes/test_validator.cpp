@@ -257,7 +257,7 @@ TEST_CASE("the validator agrees with a naive checker on random small maps", "[va
   int valid_seen = 0;
   for (int round = 0; round < 3000; ++round) {
     const std::uint32_t rows = 1 + static_cast<std::uint32_t>(random.below(4));
-    const std::uint32_t cols = 2 + static_cast<std::uint32_t>(random.below(4));
+    const std::uint32_t cols = 1 + static_cast<std::uint32_t>(random.below(5));  // one column too
     Structure s(rows, cols);
     for (Index i = 0; i < s.cell_count(); ++i)
       s.set_height(i, random.below(6) == 0 ? 0 : static_cast<Height>(1 + random.below(3)));
