@@ -7,8 +7,9 @@
 // Classes: 3x3 (every 3 x 3 grid, heights 1..3, every start, every corner exit: 629,856
 // structures), 3x4 (heights 1..2, every start and corner exit), random4 / random5 (K random 4 x 4
 // / 5 x 5 grids, heights 1..3, random start, random corner exit), holes5 (5 x 5 with holes,
-// random start and exit) and exits5 (5 x 5 with holes, random start, two or three exits). Prints counts, rates and the smallest structures on which each greedy
-// policy fails although a map exists.
+// random start and exit) and exits5 (5 x 5 with holes, random start, two or three exits).
+// Prints counts, rates and the smallest structures on which each greedy policy fails although a
+// map exists.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
