@@ -26,6 +26,12 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
+# CaDiCaL (Debian libcadical-dev) ships a static library and one header, no CMake package.
+find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
+find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
+add_library(CaDiCaL::cadical UNKNOWN IMPORTED)
+set_target_properties(CaDiCaL::cadical PROPERTIES IMPORTED_LOCATION ${CADICAL_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${CADICAL_INCLUDE_DIR})
 
 add_subdirectory(csp)
 add_subdirectory(termes)

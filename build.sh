@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 
 # Debian 12 packages the project needs (build tools, libraries, gnuplot for the plots).
 packages=(build-essential cmake libboost-graph-dev libeigen3-dev catch2 libfmt-dev libcli11-dev
-          nlohmann-json3-dev libnlopt-cxx-dev gnuplot-nox)
+          nlohmann-json3-dev libnlopt-cxx-dev libcadical-dev gnuplot-nox)
 
 install_missing() {
   local missing=()

@@ -6,7 +6,7 @@ add_library(termes_core STATIC ${termes_core_sources})
 target_include_directories(termes_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(termes_core
   PUBLIC fmt::fmt nlohmann_json::nlohmann_json Boost::headers Eigen3::Eigen NLopt::nlopt
-  PRIVATE termes_warnings)
+  PRIVATE termes_warnings CaDiCaL::cadical)
 if(TARGET termes_csp)
   target_link_libraries(termes_core PUBLIC termes_csp)
 endif()

@@ -28,13 +28,19 @@ struct CompileCommandOptions {
   std::uint64_t seed = 1;
   std::string variable_ordering;
   std::string value_ordering;
+  std::vector<std::string> parameters;
+  double explain_seconds = 10;
   bool quiet = false;
+  bool statistics = false;
 };
 
 std::string compiler_list() {
   std::string out;
-  for (const Compiler* c : builtin_compilers().compilers())
+  for (const Compiler* c : builtin_compilers().compilers()) {
     out += fmt::format("\n  {:<13} {}", c->name(), c->description());
+    for (const auto& [name, description] : c->parameters())
+      out += fmt::format("\n  {:<13}   --set {}=...: {}", "", name, description);
+  }
   return out;
 }
 
@@ -45,6 +51,18 @@ nlohmann::json statistics_json(const Compiler& compiler, const CompileResult& re
                           {"failures", result.statistics.failures}};
   for (const auto& [key, value] : result.statistics.extra) extra["statistics"][key] = value;
   return extra;
+}
+
+// "NAME=VALUE" strings into CompileOptions::parameters (run_compiler checks the names).
+std::map<std::string, std::string, std::less<>> parse_parameters(const std::vector<std::string>& items) {
+  std::map<std::string, std::string, std::less<>> parameters;
+  for (const std::string& item : items) {
+    const std::size_t equals = item.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw std::invalid_argument("--set " + item + ": expected NAME=VALUE");
+    parameters[item.substr(0, equals)] = item.substr(equals + 1);
+  }
+  return parameters;
 }
 
 }  // namespace
@@ -78,7 +96,16 @@ Command add_compile_command(CLI::App& parent) {
                   "value ordering of edge-csp and location-csp: " +
                       join_names(csp_value_ordering_names) +
                       " (default: the first, the paper's; see docs/compilers.md)");
+  app->add_option("--set", options->parameters,
+                  "NAME=VALUE: a parameter of the compiler (listed below); may be repeated");
+  app->add_option("--explain-seconds", options->explain_seconds,
+                  "sat and exact: seconds for shrinking the reason of 'unbuildable' to a small "
+                  "set of conflicting locations; 0: no shrinking")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app->add_flag("--quiet", options->quiet, "no summary line and no progress display");
+  app->add_flag("--statistics", options->statistics,
+                "also print the compiler's counters on standard error, one 'name: value' per line");
   return {app, [options] {
             const Structure structure = read_structure_file(options->structure_path);
             if (const std::string problem = structure_problem(structure); !problem.empty())
@@ -90,6 +117,8 @@ Command add_compile_command(CLI::App& parent) {
             compile.seed = options->seed;
             compile.variable_ordering = options->variable_ordering;
             compile.value_ordering = options->value_ordering;
+            compile.explanation_seconds = options->explain_seconds;
+            compile.parameters = parse_parameters(options->parameters);
             const bool show_progress = !options->quiet && stderr_is_terminal();
             if (show_progress)
               compile.progress = [&](const CompileProgress& p) {
@@ -122,6 +151,14 @@ Command add_compile_command(CLI::App& parent) {
                 summary += "; validation: " + validate_map(structure, *result.map).summary();
               std::cerr << summary << '\n';
               if (!result.reason.empty()) std::cerr << result.reason << '\n';
+            }
+            if (options->statistics) {
+              std::cerr << fmt::format("seconds: {}\nvalidation_seconds: {}\npeak_rss_kb: {}\n",
+                                       result.statistics.seconds,
+                                       result.statistics.validation_seconds,
+                                       result.statistics.peak_rss_kb);
+              for (const auto& [key, value] : result.statistics.extra)
+                std::cerr << key << ": " << value << '\n';
             }
             switch (result.status) {
               case CompileStatus::map: return exit_ok;

@@ -1,6 +1,8 @@
 // `termes generate FAMILY --size N [--seed S] [--max-height H]`: a structure on standard output.
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "command.hpp"
 #include "termes/generators.hpp"
 #include "termes/map_json.hpp"
@@ -14,6 +16,8 @@ struct GenerateOptions {
   std::uint32_t size = 0;
   std::uint64_t seed = 1;
   Height max_height = 7;
+  double holes = 0.05;
+  std::uint32_t exits = 1;
   std::string output;
   std::string witness_output;
 };
@@ -22,7 +26,8 @@ struct GenerateOptions {
 Command add_generate_command(CLI::App& parent) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* app = parent.add_subcommand(
-      "generate", "Write a structure of one of the families of the paper's Fig. 4");
+      "generate",
+      "Write a structure of one of the families of the paper's Fig. 4, or terrain with holes and cliffs");
   std::vector<std::string> names;
   for (const Family f : all_families) names.emplace_back(to_string(f));
   app->add_option("FAMILY", options->family, "family")->required()->check(CLI::IsMember(names));
@@ -30,24 +35,38 @@ Command add_generate_command(CLI::App& parent) {
   app->add_option("--seed", options->seed, "seed of the random families")->capture_default_str();
   app->add_option("--max-height", options->max_height, "highest height of the random families")
       ->capture_default_str();
+  app->add_option("--holes", options->holes,
+                  "terrain: fraction of locations made holes or moved to make cliffs (0..0.5)")
+      ->capture_default_str();
+  app->add_option("--exits", options->exits,
+                  "terrain: number of exits on the outer boundary (the first opposite the start)")
+      ->capture_default_str();
   app->add_option("--output", options->output, "write the structure here instead of stdout");
   app->add_option("--witness", options->witness_output,
                   "buildable families: also write the map that proves it (JSON) to this file");
   return {app, [options] {
             const Family family = *family_from_string(options->family);
             const GeneratedStructure generated =
-                generate(family, {options->size, options->seed, options->max_height});
+                generate(family, {options->size, options->seed, options->max_height,
+                                  options->holes, options->exits});
             std::string text = "# " + std::string(to_string(family)) + " size " +
                                std::to_string(options->size) + " seed " +
-                               std::to_string(options->seed) + "\n";
+                               std::to_string(options->seed);
+            if (family == Family::terrain)
+              text += fmt::format(" max-height {} holes {} exits {}", options->max_height,
+                                  options->holes, options->exits);
+            text += "\n";
             if (!generated.unbuildable_reason.empty())
               text += "# unbuildable: " + generated.unbuildable_reason + "\n";
             text += format_structure(generated.structure);
             write_output(options->output, text);
             if (!options->witness_output.empty()) {
               if (!generated.witness)
-                throw std::invalid_argument("--witness: the family " + options->family +
-                                            " is unbuildable and has no map");
+                throw std::invalid_argument(
+                    "--witness: the family " + options->family +
+                    (family == Family::terrain
+                         ? " comes without a map (compile it to find one, if one exists)"
+                         : " is unbuildable and has no map"));
               write_output(options->witness_output,
                            format_map_json(generated.structure, *generated.witness,
                                            {{"generator", options->family}}));

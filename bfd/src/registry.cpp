@@ -6,6 +6,7 @@
 #include "bfd/spanning_tree_bfd.hpp"
 #include "termes/edge_csp.hpp"
 #include "termes/location_csp.hpp"
+#include "termes/sat_compiler.hpp"
 
 namespace termes {
 
@@ -14,6 +15,7 @@ const CompilerRegistry& builtin_compilers() {
     CompilerRegistry r;
     // Each compiler module adds itself here, `exact` first.
     r.add(bfd::make_exact_compiler());
+    r.add(make_sat_compiler());
     r.add(bfd::make_planar_bfd_compiler());
     r.add(bfd::make_spanning_tree_bfd_compiler());
     r.add(bfd::make_bfd0_compiler());

@@ -99,9 +99,19 @@ std::optional<UnbuildabilityCertificate> check_exits(const Structure& s) {
   return std::nullopt;
 }
 
-std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s) {
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+namespace {
+
+// The traversable graph with all exits merged into one vertex (number 0) and an edge from the
+// start to it, and its articulation points (Boost.Graph, Hopcroft-Tarjan), sorted.
+struct BipolarCutVertices {
   VertexNumbering numbering;
+  std::vector<std::uint32_t> cut_vertices;
+};
+
+BipolarCutVertices bipolar_cut_vertices(const Structure& s) {
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+  BipolarCutVertices out;
+  VertexNumbering& numbering = out.numbering;
   numbering.vertex_of.assign(s.cell_count(), ~0u);
   const std::uint32_t merged_exits = 0;
   numbering.cell_of.push_back(s.exits().front());
@@ -125,11 +135,30 @@ std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s) {
     }
   }
   boost::add_edge(numbering.vertex_of[s.start()], merged_exits, g);
+  boost::articulation_points(g, std::back_inserter(out.cut_vertices));
+  std::sort(out.cut_vertices.begin(), out.cut_vertices.end());
+  return out;
+}
 
-  std::vector<Graph::vertex_descriptor> cut_vertices;
-  boost::articulation_points(g, std::back_inserter(cut_vertices));
+}  // namespace
+
+std::vector<Index> bipolar_cut_locations(const Structure& s) {
+  const BipolarCutVertices cuts = bipolar_cut_vertices(s);
+  std::vector<Index> cells;
+  for (const std::uint32_t v : cuts.cut_vertices) {
+    if (v == 0) cells.insert(cells.end(), s.exits().begin(), s.exits().end());
+    else cells.push_back(cuts.numbering.cell_of[v]);
+  }
+  std::sort(cells.begin(), cells.end());
+  return cells;
+}
+
+std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s) {
+  const BipolarCutVertices cuts = bipolar_cut_vertices(s);
+  const VertexNumbering& numbering = cuts.numbering;
+  const std::vector<std::uint32_t>& cut_vertices = cuts.cut_vertices;
+  const std::uint32_t merged_exits = 0;
   if (cut_vertices.empty()) return std::nullopt;
-  std::sort(cut_vertices.begin(), cut_vertices.end());
   // Prefer a location over the merged exits for the explanation, then the lowest cell.
   const auto cut = cut_vertices.size() > 1 && cut_vertices.front() == merged_exits
                        ? cut_vertices[1] : cut_vertices.front();

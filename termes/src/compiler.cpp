@@ -52,6 +52,19 @@ CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
                            const CompileOptions& options) {
   if (const std::string problem = structure_problem(structure); !problem.empty())
     throw std::invalid_argument(problem);
+  for (const auto& [name, value] : options.parameters) {
+    bool known = false;
+    std::string names;
+    for (const auto& [known_name, description] : compiler.parameters()) {
+      known |= known_name == name;
+      if (!names.empty()) names += ", ";
+      names += known_name;
+    }
+    if (!known)
+      throw std::invalid_argument(fmt::format(
+          "the compiler {} has no parameter '{}' ({})", compiler.name(), name,
+          names.empty() ? "it takes none" : "it knows " + names));
+  }
   using Clock = std::chrono::steady_clock;
   const auto begin = Clock::now();
   CompileResult result = compiler.compile(structure, options);
@@ -82,6 +95,15 @@ bool StopCondition::should_stop(std::uint64_t nodes) {
     return true;
   }
   if ((++calls_ & 1023u) != 0) return false;
+  return should_stop_now(nodes);
+}
+
+bool StopCondition::should_stop_now(std::uint64_t nodes) {
+  if (why_ != Why::none) return true;
+  if (options_.node_limit != 0 && nodes >= options_.node_limit) {
+    why_ = Why::nodes;
+    return true;
+  }
   if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
     why_ = Why::cancelled;
     return true;

@@ -16,6 +16,7 @@ const char* to_string(Family f) {
     case Family::random_buildable: return "random-buildable";
     case Family::random_unbuildable: return "random-unbuildable";
     case Family::rafts: return "rafts";
+    case Family::terrain: return "terrain";
   }
   return "?";
 }
@@ -32,6 +33,7 @@ std::uint32_t minimum_size(Family f) {
     case Family::random_buildable: return 2;
     case Family::random_unbuildable: return 5;
     case Family::rafts: return 5;
+    case Family::terrain: return 4;
   }
   return 2;
 }
@@ -346,6 +348,7 @@ GeneratedStructure rafts(const GeneratorOptions& o) {
 }  // namespace
 
 GeneratedStructure generate(Family family, const GeneratorOptions& options) {
+  if (family == Family::terrain) return generate_terrain(options);
   require_size(family, options);
   switch (family) {
     case Family::flat: {
@@ -356,6 +359,7 @@ GeneratedStructure generate(Family family, const GeneratorOptions& options) {
     case Family::random_buildable: return random_buildable(options);
     case Family::random_unbuildable: return random_unbuildable(options);
     case Family::rafts: return rafts(options);
+    case Family::terrain: break;  // above
   }
   throw std::invalid_argument("unknown family");
 }

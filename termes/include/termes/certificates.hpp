@@ -36,6 +36,9 @@ std::optional<UnbuildabilityCertificate> check_exits(const Structure& s);
 // orientation from the start to the exits, so that graph with the exits merged into one vertex
 // and an edge from it to the start must be 2-vertex-connected. Boost.Graph articulation points.
 std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s);
+// All cut vertices of that graph, as cells (all exits when the merged exits are one), sorted;
+// empty iff check_biconnected finds nothing. Requires a connected traversable graph.
+std::vector<Index> bipolar_cut_locations(const Structure& s);
 // Forced order plus Property 2: neighbour y of v comes before v in every valid assembly order if
 // y is the start, if y dominates v (every start-to-v path avoiding exits passes y), or if v
 // post-dominates y (every y-to-exit path avoiding the start passes v). If both neighbours of an

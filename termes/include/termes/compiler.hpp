@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +41,13 @@ struct CompileOptions {
   // Compiler-specific ordering names (see each compiler's documentation); empty: its default.
   std::string variable_ordering;
   std::string value_ordering;
+  // Compiler-specific parameters by name (`termes compile --set NAME=VALUE`), e.g.
+  // {"phases", "none"} for sat; each compiler lists the names it knows (parameter_names) and
+  // run_compiler refuses others.
+  std::map<std::string, std::string, std::less<>> parameters;
+  // Seconds that complete compilers may spend, after proving a structure unbuildable without a
+  // certificate, on shrinking the explanation to a small set of locations (0: no explanation).
+  double explanation_seconds = 10;
   const std::atomic<bool>* cancel = nullptr;  // set to true to stop as soon as possible
   // Called now and then (about every 0.2 s) by long compilations; may be empty.
   std::function<void(const CompileProgress&)> progress;
@@ -75,6 +83,9 @@ class Compiler {
   virtual bool is_complete() const = 0;
   // The structure is well formed (structure_problem is empty). Must not print or exit.
   virtual CompileResult compile(const Structure& structure, const CompileOptions& options) const = 0;
+  // The names CompileOptions::parameters may use, each with a one-line description of its
+  // values; none by default.
+  virtual std::vector<std::pair<std::string, std::string>> parameters() const { return {}; }
 };
 
 class CompilerRegistry {
@@ -88,8 +99,8 @@ class CompilerRegistry {
   std::vector<std::unique_ptr<Compiler>> compilers_;
 };
 
-// Runs a compiler the way every front end and test does: refuses a malformed structure
-// (std::invalid_argument), times the compiler, validates any map it returns with the shared
+// Runs a compiler the way every front end and test does: refuses a malformed structure and
+// parameters the compiler does not know (std::invalid_argument), times the compiler, validates any map it returns with the shared
 // validator (an invalid map is a bug: std::logic_error naming the first violation), and records
 // the process's peak memory.
 CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
@@ -105,6 +116,9 @@ class StopCondition {
   // True once a limit is hit; `nodes` is the caller's node count. Looks at the clock only every
   // 1024 calls.
   bool should_stop(std::uint64_t nodes);
+  // The same, looking at the clock and the cancellation flag on every call: for callers that
+  // ask rarely (a SAT solver's terminator).
+  bool should_stop_now(std::uint64_t nodes);
   // Why should_stop returned true, for CompileResult::reason.
   std::string reason() const;
   double elapsed_seconds() const;
