@@ -5,11 +5,14 @@
 
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -59,6 +62,20 @@ int run(const char* program, Work&& work) {
     std::cerr << program << ": internal error: " << e.what() << '\n';
     return exit_internal_error;
   }
+}
+
+// "NAME=VALUE" items of a repeated --set option as compiler parameters
+// (CompileOptions::parameters; run_compiler refuses names the compiler does not know).
+inline std::map<std::string, std::string, std::less<>> parse_parameters(
+    const std::vector<std::string>& items) {
+  std::map<std::string, std::string, std::less<>> parameters;
+  for (const std::string& item : items) {
+    const std::size_t equals = item.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw std::invalid_argument("--set " + item + ": expected NAME=VALUE");
+    parameters[item.substr(0, equals)] = item.substr(equals + 1);
+  }
+  return parameters;
 }
 
 }  // namespace termes::front_end

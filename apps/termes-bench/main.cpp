@@ -55,6 +55,7 @@ struct BenchOptions {
   bool quiet = false;
   bool keep_going = false;
   bool with_test_compilers = false;
+  std::vector<std::string> parameters;  // --set NAME=VALUE
 };
 
 // The compilers the bench can run: the registry's, and the test-only ones when asked for.
@@ -105,7 +106,7 @@ std::vector<Family> select_families(const std::vector<std::string>& names) {
     if (!family)
       throw std::invalid_argument(fmt::format(
           "--family: unknown family '{}' (expected flat, random-buildable, random-unbuildable, "
-          "rafts or all)",
+          "rafts, terrain or all)",
           name));
     families.push_back(*family);
   }
@@ -246,6 +247,10 @@ int run_bench(const BenchOptions& options, const std::vector<scaling::Series>& p
         request.time_limit_seconds = settings.time_limit_seconds;
         request.memory_limit_mb = settings.memory_limit_mb;
         request.warm_up = settings.warm_up;
+        request.holes = settings.holes;
+        request.exits = settings.exits;
+        request.parameters = settings.parameters;
+        request.explanation_seconds = settings.explanation_seconds;
         progress.start_run(++run_number, request, settings.runs);
         scaling::RunRecord record = scaling::run_isolated(
             request, [&](scaling::RunPhase phase, double seconds) {
@@ -277,7 +282,7 @@ void add_options(CLI::App& app, BenchOptions& options) {
                  "compiler name(s), comma-separated or repeated; 'all': every registered one")
       ->delimiter(',');
   app.add_option("--family", options.families,
-                 "flat, random-buildable, random-unbuildable, rafts or all (default flat)")
+                 "flat, random-buildable, random-unbuildable, rafts, terrain or all (default flat)")
       ->delimiter(',');
   app.add_option("--sizes", options.sizes,
                  "grid sides n (n x n cells): a list '3,10,32' or FROM:TO of the default ladder; "
@@ -296,6 +301,21 @@ void add_options(CLI::App& app, BenchOptions& options) {
   app.add_option("--max-height", options.settings.max_height,
                  "highest height of the random families")
       ->check(CLI::Range(3, 1'000'000))
+      ->capture_default_str();
+  app.add_option("--holes", options.settings.holes,
+                 "terrain: fraction of locations made holes or moved to make cliffs (0..0.5)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
+  app.add_option("--exits", options.settings.exits, "terrain: exits on the outer boundary")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--set", options.parameters,
+                 "NAME=VALUE: a parameter of the compiler(s), as for termes compile --set; may be "
+                 "repeated");
+  app.add_option("--explain-seconds", options.settings.explanation_seconds,
+                 "sat and exact: seconds for shrinking an unbuildability proof to a set of "
+                 "locations (0, the default: measure the decision only)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--time-limit", options.settings.time_limit_seconds,
                  "seconds per run (compilation and validation); a run past it is a 'timeout' and "
@@ -356,6 +376,7 @@ int run(const BenchOptions& options, const CLI::App& app) {
   check_combinations(options);
   if (!options.summarize_paths.empty()) return summarize_files(options);
   BenchOptions effective = options;
+  effective.settings.parameters = front_end::parse_parameters(options.parameters);
   if (!options.experiment.empty()) {
     const scaling::BenchSettings preset = scaling::fig4_experiment(options.quick).settings;
     if (app.count("--runs") == 0) effective.settings.runs = preset.runs;

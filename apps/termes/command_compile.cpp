@@ -7,6 +7,7 @@
 
 #include "bfd/registry.hpp"
 #include "command.hpp"
+#include "front_end.hpp"
 #include "termes/input_error.hpp"
 #include "termes/map_csp.hpp"
 #include "termes/map_json.hpp"
@@ -51,18 +52,6 @@ nlohmann::json statistics_json(const Compiler& compiler, const CompileResult& re
                           {"failures", result.statistics.failures}};
   for (const auto& [key, value] : result.statistics.extra) extra["statistics"][key] = value;
   return extra;
-}
-
-// "NAME=VALUE" strings into CompileOptions::parameters (run_compiler checks the names).
-std::map<std::string, std::string, std::less<>> parse_parameters(const std::vector<std::string>& items) {
-  std::map<std::string, std::string, std::less<>> parameters;
-  for (const std::string& item : items) {
-    const std::size_t equals = item.find('=');
-    if (equals == std::string::npos || equals == 0)
-      throw std::invalid_argument("--set " + item + ": expected NAME=VALUE");
-    parameters[item.substr(0, equals)] = item.substr(equals + 1);
-  }
-  return parameters;
 }
 
 }  // namespace
@@ -118,7 +107,7 @@ Command add_compile_command(CLI::App& parent) {
             compile.variable_ordering = options->variable_ordering;
             compile.value_ordering = options->value_ordering;
             compile.explanation_seconds = options->explain_seconds;
-            compile.parameters = parse_parameters(options->parameters);
+            compile.parameters = front_end::parse_parameters(options->parameters);
             const bool show_progress = !options->quiet && stderr_is_terminal();
             if (show_progress)
               compile.progress = [&](const CompileProgress& p) {

@@ -1,5 +1,5 @@
-// `exact` (docs/compilers.md): cheap certificates, then Alg. 1 as bfd-planar runs it, then the
-// full certificates, then a complete search over removal orders.
+// `exact` (docs/compilers.md): cheap certificates, then Alg. 1 as bfd-planar runs it, then a
+// patient greedy disassembly, then the full certificates, then the face encoding on a SAT solver.
 #include "bfd/exact.hpp"
 
 #include <limits>
@@ -10,8 +10,9 @@
 
 #include "bfd/disassembly.hpp"
 #include "bfd/planar.hpp"
-#include "bfd/removal_search.hpp"
+#include "bfd/removal_search.hpp"  // distances_from_start
 #include "termes/certificates.hpp"
+#include "termes/sat_compiler.hpp"
 
 namespace termes::bfd {
 
@@ -81,13 +82,16 @@ class ExactCompiler final : public Compiler {
  public:
   std::string name() const override { return "exact"; }
   std::string description() const override {
-    return "certificates, then breadth-first disassembly (Sec. 6), then a complete search over "
-           "removal orders (Sec. 6.1); complete";
+    return "certificates, then breadth-first disassembly (Sec. 6), then the face encoding on the "
+           "SAT solver CaDiCaL (as sat); complete";
   }
   bool is_complete() const override { return true; }
+  std::vector<std::pair<std::string, std::string>> parameters() const override {
+    return sat_parameters();
+  }
 
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
-    const StopCondition clock(options);
+    StopCondition clock(options);
     // 1. A certificate that costs nothing: Property 2 at an exit, neighbouring exits.
     if (const auto certificate = check_exits(structure)) return unbuildable(*certificate, "exits");
 
@@ -98,9 +102,11 @@ class ExactCompiler final : public Compiler {
       return greedy;
     }
     // 2b. A greedy that gets stuck less often (docs/results.md): retried at every neighbour's
-    // removal, farthest from the start first. Still linear, still incomplete.
+    // removal, farthest from the start first. Still linear, and where it succeeds much faster
+    // than the solver (2 ms against 60-140 ms on buildable 100 x 100 terrain).
+    std::vector<Index> removed;
     CompileResult patient = greedy_disassembly(structure, remaining_options(options, clock),
-                                               GreedyPolicy::farthest_from_start);
+                                               GreedyPolicy::farthest_from_start, &removed);
     if (patient.status == CompileStatus::map) {
       patient.statistics.extra.emplace_back("decided_by_greedy", 1);
       return patient;
@@ -110,40 +116,10 @@ class ExactCompiler final : public Compiler {
     for (const auto check : {check_connected, check_biconnected, check_forced_opposing_inputs})
       if (const auto certificate = check(structure)) return unbuildable(*certificate, "certificate");
 
-    // 4. The complete search.
-    const CompileOptions rest = remaining_options(options, clock);
-    StopCondition stop(rest);
-    const RemovalSearchOutcome search = search_removal_order(structure, stop);
-    CompileResult result;
-    result.statistics.nodes = greedy.statistics.nodes + patient.statistics.nodes + search.nodes;
-    result.statistics.failures = search.dead_ends;
-    result.statistics.extra = {{"search_nodes", static_cast<double>(search.nodes)},
-                               {"search_dead_ends", static_cast<double>(search.dead_ends)},
-                               {"search_memo_hits", static_cast<double>(search.memo_hits)},
-                               {"search_safe_moves", static_cast<double>(search.safe_moves)},
-                               {"search_memo_states", static_cast<double>(search.memo_states)}};
-    switch (search.end) {
-      case RemovalSearchEnd::found:
-        result.status = CompileStatus::map;
-        result.map = map_from_removal_order(structure, search.order);
-        result.statistics.extra.emplace_back("decided_by_search", 1);
-        break;
-      case RemovalSearchEnd::exhausted:
-        result.status = CompileStatus::unbuildable;
-        result.reason = fmt::format(
-            "exhaustive search over removal orders (Sec. 6.1): no order from the exits removes "
-            "every location ({} removals tried, {} dead ends, {} states recognised as failed)",
-            search.nodes, search.dead_ends, search.memo_hits);
-        result.statistics.extra.emplace_back("decided_by_search", 1);
-        break;
-      case RemovalSearchEnd::stopped:
-        result.status = CompileStatus::undecided;
-        result.reason = fmt::format(
-            "{} during the complete search ({} removals tried, at most {} of {} locations "
-            "removed); breadth-first disassembly got stuck and no certificate applies",
-            stop.reason(), search.nodes, search.deepest, structure.location_count());
-        break;
-    }
+    // 4. The face encoding on CaDiCaL decides the rest, within the limits.
+    // What the greedy removed steers the solver's first guesses with phases=hints.
+    CompileResult result = compile_with_face_encoding(structure, options, clock, {removed});
+    result.statistics.nodes += greedy.statistics.nodes + patient.statistics.nodes;
     return result;
   }
 };
@@ -151,16 +127,18 @@ class ExactCompiler final : public Compiler {
 }  // namespace
 
 CompileResult greedy_disassembly(const Structure& structure, const CompileOptions& options,
-                                 GreedyPolicy policy) {
+                                 GreedyPolicy policy, std::vector<Index>* removal_order) {
   switch (policy) {
-    case GreedyPolicy::breadth_first: return make_planar_bfd_compiler()->compile(structure, options);
+    case GreedyPolicy::breadth_first:
+      return compile_by_breadth_first_disassembly<PlanarFaceConnectivity>(
+          structure, options, {}, FifoFrontier{}, removal_order);
     case GreedyPolicy::patient_fifo:
       return compile_by_breadth_first_disassembly<PlanarFaceConnectivity>(
-          structure, options, {RetryPolicy::on_neighbour_removal});
+          structure, options, {RetryPolicy::on_neighbour_removal}, FifoFrontier{}, removal_order);
     case GreedyPolicy::farthest_from_start:
       return compile_by_breadth_first_disassembly<PlanarFaceConnectivity>(
           structure, options, {RetryPolicy::on_neighbour_removal},
-          FarthestFromStartFrontier(structure));
+          FarthestFromStartFrontier(structure), removal_order);
   }
   throw std::invalid_argument("unknown greedy policy");
 }

@@ -43,7 +43,7 @@ bool search_applies(const Structure& s) { return !check_exits(s) && !check_bicon
 std::string check_against_oracle(const Structure& s) {
   const bool buildable = brute_force_map(s).has_value();
   const CompileStatus expected = buildable ? CompileStatus::map : CompileStatus::unbuildable;
-  for (const char* name : {"exact", "edge-csp", "location-csp"}) {
+  for (const char* name : {"exact", "sat", "edge-csp", "location-csp"}) {
     const CompileResult r = run_compiler(compiler(name), s);
     if (r.status != expected)
       return fmt::format("{} says {}, the oracle {}, for\n{}", name, to_string(r.status),
@@ -223,17 +223,32 @@ TEST_CASE("exact proves the unbuildable families and explains why", "[exact]") {
 }
 
 TEST_CASE("exact stops at limits with undecided and says where", "[exact]") {
-  const Structure s = parse_structure("1 1S 2 2E\n1 1 3 3\n1 1 1 3\n2 1 1 2\n", "test");
+  // A bay beside the bottom border (a raised 3 x 3 block reached over a two-cell ramp): no
+  // certificate applies, and the solver needs thousands of conflicts to prove it unbuildable.
+  std::string text;
+  for (std::uint32_t r = 0; r < 30; ++r) {
+    for (std::uint32_t c = 0; c < 30; ++c) {
+      const int h = r >= 26 && r <= 28 && c >= 12 && c <= 14 ? 4
+                    : r == 25 && (c == 12 || c == 13)         ? 3
+                                                              : 2;
+      text += fmt::format("{}{} ", h, r == 0 && c == 0 ? "S" : r == 29 && c == 29 ? "E" : "");
+    }
+    text += '\n';
+  }
+  const Structure s = parse_structure(text, "bay");
+  REQUIRE_FALSE(find_unbuildability_certificate(s));
   CompileOptions options;
-  options.node_limit = 3;
+  options.node_limit = 20;
+  options.explanation_seconds = 0;
   const CompileResult r = run_compiler(compiler("exact"), s, options);
   CHECK(r.status == CompileStatus::undecided);
   CHECK_THAT(r.reason, Catch::Contains("node limit"));
   std::atomic<bool> cancel{true};
   CompileOptions cancelled;
   cancelled.cancel = &cancel;
-  // Cancellation is looked at every 1024 checks: on a small structure the search may finish first,
-  // but it must never give a wrong verdict.
-  const CompileResult c = run_compiler(compiler("exact"), s, cancelled);
-  CHECK(c.status != CompileStatus::unbuildable);
+  cancelled.explanation_seconds = 0;
+  CHECK(run_compiler(compiler("exact"), s, cancelled).status == CompileStatus::undecided);
+  CompileOptions unlimited;
+  unlimited.explanation_seconds = 0;
+  CHECK(run_compiler(compiler("exact"), s, unlimited).status == CompileStatus::unbuildable);
 }

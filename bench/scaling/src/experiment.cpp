@@ -12,7 +12,7 @@ namespace termes::scaling {
 
 Experiment fig4_experiment(bool quick) {
   Experiment experiment;
-  experiment.families.assign(std::begin(all_families), std::end(all_families));
+  experiment.families.assign(std::begin(fig4_families), std::end(fig4_families));
   if (quick) {
     experiment.max_locations = 100'000;
     experiment.settings.runs = 3;

@@ -85,11 +85,15 @@ void restart_peak_rss() {
     generator.size = request.size;
     generator.seed = request.seed;
     generator.max_height = request.max_height;
+    generator.holes = request.holes;
+    generator.exits = request.exits;
     Structure structure = generate(request.family, generator).structure;
     write_message(report_fd, fmt::format("generated {} {}", structure.location_count(),
                                          structure.brick_count()));
     CompileOptions options;
     options.seed = request.seed;
+    options.parameters = request.parameters;
+    options.explanation_seconds = request.explanation_seconds;
     if (request.warm_up) {
       // A fresh process pays once for lazy symbol binding, the allocator's first pages and
       // copy-on-write faults: a few hundred microseconds that would swamp the small sizes.

@@ -399,12 +399,14 @@ CompileResult disassembly_result(DisassemblyState& state, const DisassemblyOutco
 
 // A whole BFD compiler: Alg. 1 with the connectivity test C, which is constructed from the state
 // (C(const DisassemblyState&)), and a frontier (FIFO for Alg. 1; exact's greedy phase passes
-// another).
+// another). `removal_order`, if given, receives the locations in the order they were removed (a
+// prefix of a removal order when disassembly got stuck).
 template <ConnectivityTest C, FrontierPolicy Frontier = FifoFrontier>
 CompileResult compile_by_breadth_first_disassembly(const Structure& structure,
                                                    const CompileOptions& options,
                                                    const DisassemblyOptions& disassembly = {},
-                                                   Frontier frontier = {}) {
+                                                   Frontier frontier = {},
+                                                   std::vector<Index>* removal_order = nullptr) {
   StopCondition stop(options);
   DisassemblyState state(structure);
   C connectivity(state);
@@ -414,6 +416,7 @@ CompileResult compile_by_breadth_first_disassembly(const Structure& structure,
         return connectivity.keeps_connected(neighbourhood(state, v));
       });
   connectivity.add_statistics(result.statistics);
+  if (removal_order) *removal_order = state.removal_order();
   return result;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "termes/compiler.hpp"
 
@@ -17,8 +18,9 @@ enum class GreedyPolicy {
 const char* to_string(GreedyPolicy policy);
 
 // One greedy disassembly with the planar cut-vertex test: a map, or undecided (stuck/limit).
+// `removal_order`, if given, receives what it removed, in order.
 CompileResult greedy_disassembly(const Structure& structure, const CompileOptions& options,
-                                 GreedyPolicy policy);
+                                 GreedyPolicy policy, std::vector<Index>* removal_order = nullptr);
 
 // "exact" in the registry, the default of `termes compile`.
 std::unique_ptr<Compiler> make_exact_compiler();

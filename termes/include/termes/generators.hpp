@@ -25,6 +25,9 @@ enum class Family {
 inline constexpr Family all_families[] = {Family::flat, Family::random_buildable,
                                           Family::random_unbuildable, Family::rafts,
                                           Family::terrain};
+// The four families of the paper's Fig. 4 (A-D), the experiment termes-bench replicates.
+inline constexpr Family fig4_families[] = {Family::flat, Family::random_buildable,
+                                           Family::random_unbuildable, Family::rafts};
 const char* to_string(Family f);
 std::optional<Family> family_from_string(std::string_view name);
 

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +30,11 @@ struct BenchSettings {
   double time_limit_seconds = 60;  // per run, compilation and validation; 0: no limit
   std::uint64_t memory_limit_mb = 0;  // address-space limit of each run; 0: none
   bool warm_up = true;                // see RunRequest::warm_up
+  double holes = 0.05;                // terrain: density of holes and cliffs
+  std::uint32_t exits = 1;            // terrain: exits on the outer boundary
+  // Compiler parameters (CompileOptions::parameters) and the explanation budget of every run.
+  std::map<std::string, std::string, std::less<>> parameters;
+  double explanation_seconds = 0;
 };
 
 // The fig4 experiment: the four families x every registered compiler, the default ladder from

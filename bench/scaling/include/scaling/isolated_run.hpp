@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <string>
 #include <string_view>
 
 #include "scaling/run_record.hpp"
@@ -28,6 +30,11 @@ struct RunRequest {
   // Compile the family's smallest structure once before the measured compilation (inside the
   // time limit, outside `seconds`), so that a fresh process's one-time costs are not measured.
   bool warm_up = true;
+  double holes = 0.05;       // terrain only
+  std::uint32_t exits = 1;   // terrain only
+  std::map<std::string, std::string, std::less<>> parameters;  // CompileOptions::parameters
+  // CompileOptions::explanation_seconds: 0 by default, so that a run measures the decision.
+  double explanation_seconds = 0;
 };
 
 // Where a run is, for a progress display.
