@@ -125,3 +125,51 @@ TEST_CASE("termes render --compiler draws where breadth-first disassembly got st
   CHECK(exact.status == 0);
   CHECK_THAT(exact.err, Catch::Contains("validation: valid map"));
 }
+
+TEST_CASE("termes generate terrain and termes compile --compiler sat with parameters and "
+          "statistics", "[cli][sat]") {
+  const std::string dir = temporary_directory();
+  const auto generated = run_program(termes_cli + " generate terrain --size 20 --holes 0.1 "
+                                                  "--seed 5 --exits 2 --output " + dir + "/t.txt");
+  REQUIRE(generated.status == 0);
+  const termes::Structure s = termes::read_structure_file(dir + "/t.txt");
+  CHECK(s.exits().size() == 2);
+  const auto compiled = run_program(termes_cli + " compile " + dir + "/t.txt --compiler sat "
+                                                 "--set phases=none --set implied=both-ways "
+                                                 "--statistics --output " + dir + "/m.json");
+  CHECK((compiled.status == 0 || compiled.status == 10));
+  CHECK_THAT(compiled.err, Catch::Contains("sat: "));
+  CHECK_THAT(compiled.err, Catch::Contains("clauses: "));
+  CHECK_THAT(compiled.err, Catch::Contains("peak_rss_kb: "));
+  if (compiled.status == 0)
+    CHECK(run_program(termes_cli + " validate " + dir + "/t.txt " + dir + "/m.json").status == 0);
+  const auto unknown = run_program(termes_cli + " compile " + dir + "/t.txt --compiler sat --set x=1");
+  CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("no parameter 'x'"));
+  const auto malformed = run_program(termes_cli + " compile " + dir + "/t.txt --set novalue");
+  CHECK(malformed.status == 2);
+  CHECK_THAT(malformed.err, Catch::Contains("expected NAME=VALUE"));
+  const auto help = run_program(termes_cli + " compile --help");
+  CHECK_THAT(help.out, Catch::Contains("--set implied=..."));
+  CHECK(run_program(termes_cli + " generate terrain --size 20 --holes 0.9").status == 2);
+}
+
+TEST_CASE("termes compile: an unbuildable structure without a certificate names the conflicting "
+          "locations", "[cli][sat]") {
+  const std::string dir = temporary_directory();
+  // A bay: the raised block can only be entered and left through its two-cell ramp.
+  write_file(dir + "/bay.txt",
+             "2S 2 2 2 2 2 2 2\n"
+             "2 2 2 2 2 2 2 2\n"
+             "2 2 2 2 2 2 2 2\n"
+             "2 2 2 3 3 2 2 2\n"
+             "2 2 2 4 4 4 2 2\n"
+             "2 2 2 4 4 4 2 2\n"
+             "2 2 2 4 4 4 2 2\n"
+             "2 2 2 2 2 2 2 2E\n");
+  const auto run = run_program(termes_cli + " compile " + dir + "/bay.txt --format ascii");
+  CHECK(run.status == 10);
+  CHECK_THAT(run.err, Catch::Contains("cannot be ordered together"));
+  CHECK_THAT(run.err, Catch::Contains("proved minimal"));
+  CHECK_THAT(run.out, Catch::Contains("4*"));  // the set is drawn
+}

@@ -5,6 +5,7 @@
 #include "support/brute_force.hpp"
 #include "termes/certificates.hpp"
 #include "termes/generators.hpp"
+#include "termes/structure_format.hpp"
 #include "termes/validator.hpp"
 
 using namespace termes;
@@ -115,4 +116,95 @@ TEST_CASE("sizes below a family's minimum are refused with a message", "[generat
   CHECK_THROWS_WITH(generate(Family::rafts, {4, 1, 7}), Catch::Contains("at least 5"));
   CHECK_THROWS_AS(generate(Family::flat, {1, 1, 7}), std::invalid_argument);
   CHECK_THROWS_WITH(generate(Family::random_buildable, {10, 1, 2}), Catch::Contains("max-height"));
+}
+
+namespace {
+GeneratorOptions terrain(std::uint32_t size, std::uint64_t seed, double holes,
+                         std::uint32_t exits = 1, Height max_height = 7) {
+  GeneratorOptions o;
+  o.size = size;
+  o.seed = seed;
+  o.holes = holes;
+  o.exits = exits;
+  o.max_height = max_height;
+  return o;
+}
+unsigned traversable_neighbours(const Structure& s, Index v) {
+  unsigned k = 0;
+  for (const Direction d : all_directions)
+    if (const Index u = s.neighbour(v, d); u != no_index && s.traversable(u, v)) ++k;
+  return k;
+}
+}  // namespace
+
+TEST_CASE("terrain: holes and cliffs, every location with two traversable neighbours, connected "
+          "and without cut vertices", "[generators][terrain]") {
+  for (const double holes : {0.0, 0.03, 0.125, 0.3})
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const GeneratedStructure g = generate(Family::terrain, terrain(40, seed, holes));
+      const Structure& s = g.structure;
+      INFO("holes " << holes << " seed " << seed << "\n" << format_structure(s));
+      CHECK_FALSE(g.witness);
+      CHECK(g.unbuildable_reason.empty());
+      CHECK(s.start() == s.index(0, 0));
+      CHECK(s.exits() == std::vector<Index>{s.index(39, 39)});
+      std::size_t missing = 0, steep = 0;
+      Height high = 0;
+      for (Index v = 0; v < s.cell_count(); ++v) {
+        if (!s.is_location(v)) {
+          ++missing;
+          continue;
+        }
+        high = std::max(high, s.height(v));
+        CHECK(traversable_neighbours(s, v) >= 2);
+      }
+      for_each_adjacent_pair(s, [&](Index a, Index b) { steep += !s.traversable(a, b); });
+      CHECK(high <= 7);
+      CHECK_FALSE(check_connected(s));
+      CHECK_FALSE(check_biconnected(s));
+      if (holes == 0) {
+        CHECK(missing == 0);
+        CHECK(steep == 0);
+      } else {
+        CHECK(missing > 0);
+        CHECK(steep > 0);
+      }
+    }
+}
+
+TEST_CASE("terrain: deterministic, varied by the seed and the density", "[generators][terrain]") {
+  CHECK(generate(Family::terrain, terrain(30, 3, 0.1)).structure ==
+        generate(Family::terrain, terrain(30, 3, 0.1)).structure);
+  CHECK_FALSE(generate(Family::terrain, terrain(30, 3, 0.1)).structure ==
+              generate(Family::terrain, terrain(30, 4, 0.1)).structure);
+  CHECK_FALSE(generate(Family::terrain, terrain(30, 3, 0.1)).structure ==
+              generate(Family::terrain, terrain(30, 3, 0.05)).structure);
+}
+
+TEST_CASE("terrain: several exits on the outer boundary, none between two neighbours",
+          "[generators][terrain]") {
+  for (const std::uint32_t k : {2u, 3u, 5u, 8u}) {
+    const Structure s = generate(Family::terrain, terrain(30, 1, 0.05, k)).structure;
+    INFO(k << " exits\n" << format_structure(s));
+    CHECK(s.exits().size() == k);
+    CHECK(s.is_exit(s.index(29, 29)));
+    for (const Index e : s.exits()) {
+      const Cell c = s.cell(e);
+      CHECK((c.row == 0 || c.col == 0 || c.row == 29 || c.col == 29));
+      CHECK_FALSE(s.between_two_neighbours(e));
+      for (const Direction d : all_directions)
+        if (const Index u = s.neighbour(e, d); u != no_index) CHECK_FALSE(s.is_exit(u));
+    }
+    CHECK_FALSE(check_exits(s));
+  }
+}
+
+TEST_CASE("terrain: bad options are refused with what was expected", "[generators][terrain]") {
+  CHECK_THROWS_WITH(generate(Family::terrain, terrain(3, 1, 0.1)), Catch::Contains("--size"));
+  CHECK_THROWS_WITH(generate(Family::terrain, terrain(20, 1, 0.6)), Catch::Contains("--holes"));
+  CHECK_THROWS_WITH(generate(Family::terrain, terrain(20, 1, -0.1)), Catch::Contains("--holes"));
+  CHECK_THROWS_WITH(generate(Family::terrain, terrain(20, 1, 0.1, 0)), Catch::Contains("--exits"));
+  CHECK_THROWS_WITH(generate(Family::terrain, terrain(20, 1, 0.1, 19)), Catch::Contains("--exits"));
+  CHECK_THROWS_WITH(generate(Family::terrain, terrain(20, 1, 0.1, 1, 2)),
+                    Catch::Contains("--max-height"));
 }
