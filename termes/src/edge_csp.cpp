@@ -59,8 +59,8 @@ std::vector<csp::Value> allowed_directions(const Structure& s, Index a, Index b)
 
 }  // namespace
 
-EdgeCspModel::EdgeCspModel(const Structure& structure)
-    : MapCspModel(structure),
+EdgeCspModel::EdgeCspModel(const Structure& structure, AcyclicityCheck acyclicity)
+    : MapCspModel(structure, acyclicity),
       east_variable_of_(structure.cell_count(), no_variable),
       south_variable_of_(structure.cell_count(), no_variable) {
   // A location where no combination of its edges can work is refused before the search: the

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "termes/location_graph_faces.hpp"
+
 namespace termes {
 
 std::string join_names(std::span<const std::string_view> names) {
@@ -196,10 +198,136 @@ class NoCycleConstraint final : public csp::PartialConstraint {
   std::uint64_t assignments_ = 0;
 };
 
+// Property 1 by the faces of the location graph (docs/compilers.md, "sat"; the option "faces"
+// of AcyclicityCheck). Per face it counts the assigned edges, how many of them agree with the
+// face's walk, and the rising angles between two assigned consecutive darts; it rejects a face
+// that becomes a directed cycle or gets more than k rising angles. Each assignment's newly
+// directed edges are remembered for the undo (Location-CSP directs every edge from both ends;
+// the second time it is already directed and skipped).
+class FaceConstraint final : public csp::PartialConstraint {
+ public:
+  FaceConstraint(const MapCspModel& model, std::vector<csp::Variable> scope)
+      : PartialConstraint("faces (Property 1)", std::move(scope)),
+        model_(model),
+        edges_(model.structure()),
+        rising_limit_(static_cast<unsigned>(model.structure().exits().size())),
+        dart_assigned_(2 * edges_.count(), 0),
+        forward_(edges_.count(), 0) {
+    const LocationGraphFaces faces(model.structure(), edges_);
+    face_of_dart_.resize(2 * edges_.count());
+    next_dart_.resize(2 * edges_.count());
+    previous_dart_.resize(2 * edges_.count());
+    faces_.resize(faces.count());
+    for (LocationGraphFaces::Id f = 0; f < faces.count(); ++f) {
+      const auto walk = faces.walk(f);
+      faces_[f].length = static_cast<std::uint32_t>(walk.size());
+      for (std::size_t i = 0; i < walk.size(); ++i) {
+        face_of_dart_[walk[i]] = f;
+        next_dart_[walk[i]] = walk[(i + 1) % walk.size()];
+        previous_dart_[walk[i]] = walk[(i + walk.size() - 1) % walk.size()];
+        if (faces.face_on_right_of(reverse(walk[i])) == f) faces_[f].passes_an_edge_twice = true;
+      }
+    }
+  }
+
+  bool on_assign(const csp::DomainView&, csp::Variable x, csp::Value v) override {
+    std::array<DirectedEdge, 4> directed;
+    const std::size_t count = model_.directed_edges(x, v, directed);
+    std::uint8_t added = 0;
+    bool violated = false;
+    for (std::size_t k = 0; k < count && !violated; ++k) {
+      const Structure& s = model_.structure();
+      const LocationEdges::Id e = edges_.toward(directed[k].from,
+                                                direction_between(s, directed[k].from, directed[k].to));
+      if (dart_assigned_[forward_dart(e)]) continue;
+      forward_[e] = edges_.first(e) == directed[k].from;
+      violated = !assign(e);
+      assigned_.push_back(e);
+      ++added;
+    }
+    if (violated) {
+      undo(added);
+      return false;
+    }
+    added_per_assignment_.push_back(added);
+    if ((++assignments_ & 1023u) == 0 && model_.progress() != nullptr)
+      model_.progress()->report("search: variables assigned", added_per_assignment_.size(),
+                                model_.csp_model().variable_count());
+    return true;
+  }
+
+  void on_unassign(const csp::DomainView&, csp::Variable, csp::Value) override {
+    undo(added_per_assignment_.back());
+    added_per_assignment_.pop_back();
+  }
+
+ private:
+  struct Face {
+    std::uint32_t length = 0, assigned = 0, agreeing = 0, rising = 0;
+    bool passes_an_edge_twice = false;  // never a directed cycle
+  };
+  bool agrees(Dart d) const { return forward_[edge_of(d)] == ((d & 1u) == 0); }
+  // +1 or -1 to the counts of the face of dart d, for d becoming (un)assigned; returns whether
+  // the face is still fine.
+  bool count(Dart d, int sign) {
+    Face& face = faces_[face_of_dart_[d]];
+    const bool a = agrees(d);
+    const auto step = [sign](std::uint32_t& n) { n = static_cast<std::uint32_t>(static_cast<int>(n) + sign); };
+    step(face.assigned);
+    if (a) step(face.agreeing);
+    // A rising angle: a disagreeing dart followed by an agreeing one.
+    const Dart before = previous_dart_[d], after = next_dart_[d];
+    if (dart_assigned_[before] && !agrees(before) && a) step(face.rising);
+    if (dart_assigned_[after] && !a && agrees(after)) step(face.rising);
+    const bool cycle = !face.passes_an_edge_twice && face.assigned == face.length &&
+                       (face.agreeing == face.length || face.agreeing == 0);
+    return !cycle && face.rising <= rising_limit_;
+  }
+  bool assign(LocationEdges::Id e) {
+    bool fine = true;
+    for (const Dart d : {forward_dart(e), reverse(forward_dart(e))}) {
+      fine = count(d, +1) && fine;  // count both darts even after a violation, for the undo
+      dart_assigned_[d] = 1;
+    }
+    return fine;
+  }
+  void unassign(LocationEdges::Id e) {
+    for (const Dart d : {reverse(forward_dart(e)), forward_dart(e)}) {
+      dart_assigned_[d] = 0;
+      count(d, -1);
+    }
+  }
+  void undo(std::size_t edges) {
+    for (; edges > 0; --edges) {
+      unassign(assigned_.back());
+      assigned_.pop_back();
+    }
+  }
+
+  const MapCspModel& model_;
+  LocationEdges edges_;
+  unsigned rising_limit_;
+  std::vector<Face> faces_;
+  std::vector<LocationGraphFaces::Id> face_of_dart_;
+  std::vector<Dart> next_dart_, previous_dart_;
+  std::vector<std::uint8_t> dart_assigned_;
+  std::vector<std::uint8_t> forward_;  // per edge, while assigned: points east or south
+  std::vector<LocationEdges::Id> assigned_;        // newest last
+  std::vector<std::uint8_t> added_per_assignment_;  // one entry per accepted on_assign
+  std::uint64_t assignments_ = 0;
+};
+
 }  // namespace
 
-MapCspModel::MapCspModel(const Structure& structure)
-    : structure_(structure), start_distance_(start_distances(structure)) {}
+AcyclicityCheck acyclicity_check_named(std::string_view name) {
+  if (name.empty() || name == acyclicity_check_names[0]) return AcyclicityCheck::cycle_check;
+  if (name == acyclicity_check_names[1]) return AcyclicityCheck::faces;
+  throw std::invalid_argument(fmt::format("parameter acyclicity: unknown value '{}' (expected {})",
+                                          name, join_names(acyclicity_check_names)));
+}
+
+MapCspModel::MapCspModel(const Structure& structure, AcyclicityCheck acyclicity)
+    : structure_(structure), acyclicity_(acyclicity), start_distance_(start_distances(structure)) {}
 
 MapCspModel::~MapCspModel() = default;
 
@@ -231,20 +359,25 @@ void MapCspModel::add_shared_constraints() {
   std::stable_sort(initial_order.begin(), initial_order.end(), [&](Index a, Index b) {
     return start_distance_[a] < start_distance_[b];
   });
-  auto& no_cycle = static_cast<NoCycleConstraint&>(
-      model_.add_partial(std::make_unique<NoCycleConstraint>(*this, std::move(scope), initial_order)));
-  topological_order_ = &no_cycle.order();
+  bool cycle_check = true;
+  if (acyclicity_ == AcyclicityCheck::faces) {
+    model_.add_partial(std::make_unique<FaceConstraint>(*this, scope));
+    // The faces are all of Property 1 only with the start and the exits on the outer face.
+    const LocationEdges edges(structure_);
+    const LocationGraphFaces faces(structure_, edges);
+    cycle_check = !on_outer_face(faces, structure_.start());
+    for (const Index e : structure_.exits()) cycle_check |= !on_outer_face(faces, e);
+  }
+  if (cycle_check) {
+    auto& no_cycle = static_cast<NoCycleConstraint&>(model_.add_partial(
+        std::make_unique<NoCycleConstraint>(*this, std::move(scope), initial_order)));
+    topological_order_ = &no_cycle.order();
+  }
   // Properties 3 and 4 (Sec. 4: the global constraint). With the partial constraints they already
   // follow (FACTS 4), but a location without any edge is seen by no partial constraint.
   model_.add_global("Properties 3 and 4 (reachability)", [this](const csp::DomainView& domains) {
     return properties_3_and_4_hold(structure_, outgoing_directions(domains));
   });
-}
-
-const DynamicTopologicalOrder& MapCspModel::topological_order() const {
-  if (topological_order_ == nullptr)
-    throw std::logic_error("MapCspModel: add_shared_constraints was not called");
-  return *topological_order_;
 }
 
 unsigned MapCspModel::edges_toward_start(csp::Variable x, csp::Value v) const {
@@ -371,8 +504,10 @@ void add_statistics(const MapCspModel& model, const csp::Statistics& search,
   add("constraint_checks", static_cast<double>(search.constraint_checks));
   add("max_depth", static_cast<double>(search.max_depth));
   add("search_seconds", search.seconds);
-  add("cycle_check_searches", static_cast<double>(model.topological_order().reorderings()));
-  add("cycle_check_vertices", static_cast<double>(model.topological_order().visited_vertices()));
+  if (const DynamicTopologicalOrder* order = model.cycle_check()) {
+    add("cycle_check_searches", static_cast<double>(order->reorderings()));
+    add("cycle_check_vertices", static_cast<double>(order->visited_vertices()));
+  }
 }
 
 }  // namespace

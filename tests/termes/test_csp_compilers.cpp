@@ -245,6 +245,39 @@ TEST_CASE("random 3x4 and 4x4 structures with holes agree with the oracle", "[cs
   }
 }
 
+TEST_CASE("the face constraints instead of the cycle check keep both compilers complete and "
+          "sound, also with the start inside and several exits", "[csp-compilers][faces]") {
+  Random random(15);
+  CompileOptions faces;
+  faces.parameters = {{"acyclicity", "faces"}};
+  for (int k = 0; k < 2500; ++k) {
+    const Structure s =
+        k % 2 == 0 ? random_structure(random, 3 + static_cast<std::uint32_t>(k % 3 == 0), 4, 6)
+                   : termes::testing::random_structure_with_several_exits(random, 4, 4, 6);
+    const std::string problem = disagreement(s, faces);
+    REQUIRE(problem == "");
+  }
+  // The whole 3 x 3 class with the start in a corner and the exit opposite.
+  const SweepOutcome corner = [] {
+    SweepOutcome outcome;
+    CompileOptions options;
+    options.parameters = {{"acyclicity", "faces"}};
+    for (std::uint32_t code = 0; code < 19683; ++code) {
+      Structure s(3, 3);
+      set_heights_from_code(s, code);
+      s.set_start(s.index(0, 0));
+      s.add_exit(s.index(2, 2));
+      if (outcome.first_disagreement.empty()) outcome.first_disagreement = disagreement(s, options);
+    }
+    return outcome;
+  }();
+  CHECK(corner.first_disagreement == "");
+  CompileOptions unknown;
+  unknown.parameters = {{"acyclicity", "none"}};
+  CHECK_THROWS_WITH(run_compiler(compiler_named("edge-csp"), parse("1S 1E\n"), unknown),
+                    Catch::Contains("expected cycle-check, faces"));
+}
+
 TEST_CASE("every variable and value ordering keeps both compilers complete and sound",
           "[csp-compilers]") {
   Random random(6);

@@ -32,7 +32,8 @@ class EdgeCspModel final : public MapCspModel {
   static constexpr csp::Value forward = 0;   // from the west/north endpoint to the east/south one
   static constexpr csp::Value backward = 1;  // the reverse
 
-  explicit EdgeCspModel(const Structure& structure);
+  explicit EdgeCspModel(const Structure& structure,
+                        AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check);
 
   std::size_t edge_count() const { return ends_.size(); }
   // The variable of the edge of `location` in direction d, or nothing if there is no neighbour.

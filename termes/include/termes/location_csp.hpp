@@ -25,7 +25,8 @@ namespace termes {
 //  * no cycle (partial) and Properties 3 and 4 (global), shared with Edge-CSP (map_csp.hpp).
 class LocationCspModel final : public MapCspModel {
  public:
-  explicit LocationCspModel(const Structure& structure);
+  explicit LocationCspModel(const Structure& structure,
+                        AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check);
 
   // The variable of a location.
   csp::Variable location_variable(Index location) const {

@@ -97,6 +97,18 @@ std::vector<std::uint32_t> start_distances(const Structure& structure);
 
 // ---- The shared model ----
 
+// How the models state Property 1 (parameter "acyclicity" of both CSP compilers):
+//  cycle_check  (default, the paper's) the incremental cycle check of a dynamic topological order;
+//  faces        the face constraints of the sat compiler (docs/compilers.md, "sat"), as one
+//               partial constraint: a face of the location graph whose edges are all assigned
+//               must not be a directed cycle, and no face may have more than k rising angles
+//               (k exits) among its assigned edges. With the start and the exits on the outer
+//               face this is all of Property 1; otherwise the cycle check is kept as well.
+enum class AcyclicityCheck { cycle_check, faces };
+inline constexpr std::array<std::string_view, 2> acyclicity_check_names{"cycle-check", "faces"};
+// The check named `name` (empty: cycle_check); throws std::invalid_argument for others.
+AcyclicityCheck acyclicity_check_named(std::string_view name);
+
 struct DirectedEdge {
   Index from = no_index;
   Index to = no_index;
@@ -107,7 +119,8 @@ struct DirectedEdge {
 // constraints point back to it. The structure must outlive it.
 class MapCspModel {
  public:
-  explicit MapCspModel(const Structure& structure);
+  explicit MapCspModel(const Structure& structure,
+                       AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check);
   virtual ~MapCspModel();
   MapCspModel(const MapCspModel&) = delete;
   MapCspModel& operator=(const MapCspModel&) = delete;
@@ -136,8 +149,10 @@ class MapCspModel {
   // The map of a solution of the model.
   Map map_of(const csp::Solution& solution) const;
 
-  // The incremental cycle check (set up by add_shared_constraints), for statistics.
-  const DynamicTopologicalOrder& topological_order() const;
+  AcyclicityCheck acyclicity() const { return acyclicity_; }
+  // The incremental cycle check (set up by add_shared_constraints), for statistics; null when
+  // the face constraints alone state Property 1.
+  const DynamicTopologicalOrder* cycle_check() const { return topological_order_; }
   // Progress reports during the search go here (may be null).
   void set_progress(StopCondition* progress) { progress_ = progress; }
   StopCondition* progress() const { return progress_; }
@@ -154,6 +169,7 @@ class MapCspModel {
 
  private:
   const Structure& structure_;
+  AcyclicityCheck acyclicity_;
   std::vector<std::uint32_t> start_distance_;
   csp::Model model_;
   std::string unbuildable_reason_;
@@ -185,9 +201,16 @@ class MapCspCompiler final : public Compiler {
   std::string name() const override { return name_; }
   std::string description() const override { return description_; }
   bool is_complete() const override { return true; }
+  std::vector<std::pair<std::string, std::string>> parameters() const override {
+    return {{"acyclicity", "cycle-check (default, the paper's incremental cycle check) or faces "
+                           "(the sat compiler's face constraints)"}};
+  }
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
     StopCondition clock(options);  // started before the model is built: the limit covers it
-    Model model(structure);
+    const auto chosen = options.parameters.find("acyclicity");
+    Model model(structure, acyclicity_check_named(chosen == options.parameters.end()
+                                                      ? std::string_view{}
+                                                      : std::string_view{chosen->second}));
     return solve_map_csp(model, options, clock, label_);
   }
 
