@@ -1,15 +1,18 @@
-// The completeness study of issue 6: how often does breadth-first disassembly (Alg. 1, Sec. 6)
-// fail on structures that are buildable? Every structure of a class is decided by `exact`
-// (certificates, Alg. 1, complete search) and cross-checked with `location-csp` and `edge-csp`
-// under a node limit; then the incomplete greedy policies are run on the buildable ones.
+// The completeness study: how often does breadth-first disassembly (Alg. 1, Sec. 6) fail on
+// structures that are buildable, and do the complete compilers agree? Every structure of a class
+// is decided by `exact` (certificates, Alg. 1, the face encoding on a SAT solver) and
+// cross-checked with `sat`, with `location-csp` and `edge-csp` under a node limit, and with the
+// removal-order search (the exact compiler's former complete phase) under a limit of 10^6
+// removals; then the incomplete greedy policies are run on the buildable ones.
 //
-//   completeness-study [--class NAME] [--samples K] [--seed S]
+//   completeness-study [--class NAME] [--samples K] [--seed S] [--size N] [--holes F]
 // Classes: 3x3 (every 3 x 3 grid, heights 1..3, every start, every corner exit: 629,856
 // structures), 3x4 (heights 1..2, every start and corner exit), random4 / random5 (K random 4 x 4
 // / 5 x 5 grids, heights 1..3, random start, random corner exit), holes5 (5 x 5 with holes,
-// random start and exit) and exits5 (5 x 5 with holes, random start, two or three exits).
-// Prints counts, rates and the smallest structures on which each greedy policy fails although a
-// map exists.
+// random start and exit), exits5 (5 x 5 with holes, random start, two or three exits) and
+// terrain (K structures of the terrain family, --size and --holes, seeds from --seed).
+// Prints counts, rates, and the smallest structures on which each greedy policy fails although a
+// map exists and on which the removal-order search needs more than 10^6 removals.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,7 +26,9 @@
 
 #include "bfd/exact.hpp"
 #include "bfd/registry.hpp"
+#include "bfd/removal_search.hpp"
 #include "termes/certificates.hpp"
+#include "termes/generators.hpp"
 #include "termes/random.hpp"
 #include "termes/structure_format.hpp"
 
@@ -36,9 +41,15 @@ const std::vector<bfd::GreedyPolicy> greedy_policies{bfd::GreedyPolicy::breadth_
                                                      bfd::GreedyPolicy::patient_fifo,
                                                      bfd::GreedyPolicy::farthest_from_start};
 
+// The removal-order search's budget: beyond it, a structure counts as hard for the search.
+constexpr std::uint64_t search_limit = 1'000'000;
+
 struct Tally {
   std::uint64_t structures = 0, buildable = 0, unbuildable = 0, undecided = 0;
+  std::uint64_t sat_disagreements = 0, sat_undecided = 0;
   std::uint64_t csp_disagreements = 0, csp_undecided = 0;
+  std::uint64_t searched = 0, search_disagreements = 0, search_over_limit = 0;
+  std::optional<Structure> smallest_over_limit;
   std::map<std::string, std::uint64_t> decided_by;        // exact's deciding phase
   std::map<std::string, std::uint64_t> certificate_kinds;  // among the unbuildable
   std::map<std::string, std::uint64_t> greedy_failures;    // on buildable structures
@@ -64,12 +75,33 @@ void study(const Structure& s, Tally& tally) {
   ++(buildable ? tally.buildable : tally.unbuildable);
   if (!buildable)
     if (const auto c = find_unbuildability_certificate(s)) ++tally.certificate_kinds[to_string(c->kind)];
+  CompileOptions quiet;
+  quiet.explanation_seconds = 0;
+  const CompileResult sat = run_compiler(*registry.find("sat"), s, quiet);
+  if (sat.status == CompileStatus::undecided) ++tally.sat_undecided;
+  else if (sat.status != exact.status) ++tally.sat_disagreements;
   CompileOptions limited;
   limited.node_limit = 200000;
   for (const char* name : {"location-csp", "edge-csp"}) {
     const CompileResult r = run_compiler(*registry.find(name), s, limited);
     if (r.status == CompileStatus::undecided) ++tally.csp_undecided;
     else if (r.status != exact.status) ++tally.csp_disagreements;
+  }
+  // The removal-order search applies where exits-first disassembly can start at all.
+  if (!check_exits(s) && !check_connected(s)) {
+    ++tally.searched;
+    CompileOptions budget;
+    budget.node_limit = search_limit + 1;
+    StopCondition stop(budget);
+    const bfd::RemovalSearchOutcome search = bfd::search_removal_order(s, stop);
+    if (search.end == bfd::RemovalSearchEnd::stopped) {
+      ++tally.search_over_limit;
+      if (!tally.smallest_over_limit ||
+          s.location_count() < tally.smallest_over_limit->location_count())
+        tally.smallest_over_limit = s;
+    } else if ((search.end == bfd::RemovalSearchEnd::found) != buildable) {
+      ++tally.search_disagreements;
+    }
   }
   if (!buildable) return;
   for (const bfd::GreedyPolicy policy : greedy_policies) {
@@ -145,15 +177,30 @@ void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, Exits e
   }
 }
 
+void terrain(std::uint32_t n, double holes, std::uint64_t samples, std::uint64_t seed,
+             Tally& tally) {
+  for (std::uint64_t k = 0; k < samples; ++k) {
+    GeneratorOptions options;
+    options.size = n;
+    options.seed = seed + k;
+    options.holes = holes;
+    study(generate(Family::terrain, options).structure, tally);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Completeness study: how often breadth-first disassembly fails on buildable structures"};
   std::string class_name = "3x3";
   std::uint64_t samples = 20000, seed = 1;
-  app.add_option("--class", class_name, "3x3, 3x4, random4, random5, holes5 or exits5")
-      ->check(CLI::IsMember({"3x3", "3x4", "random4", "random5", "holes5", "exits5"}))
+  std::uint32_t size = 10;
+  double holes = 0.05;
+  app.add_option("--class", class_name, "3x3, 3x4, random4, random5, holes5, exits5 or terrain")
+      ->check(CLI::IsMember({"3x3", "3x4", "random4", "random5", "holes5", "exits5", "terrain"}))
       ->capture_default_str();
+  app.add_option("--size", size, "terrain: side of the grid")->capture_default_str();
+  app.add_option("--holes", holes, "terrain: density of holes and cliffs")->capture_default_str();
   app.add_option("--samples", samples, "structures for the random classes")->capture_default_str();
   app.add_option("--seed", seed, "seed for the random classes")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -165,7 +212,8 @@ int main(int argc, char** argv) {
   else if (class_name == "random4") sampled(4, samples, seed, Exits::corner, tally);
   else if (class_name == "random5") sampled(5, samples, seed, Exits::corner, tally);
   else if (class_name == "holes5") sampled(5, samples, seed, Exits::anywhere, tally);
-  else sampled(5, samples, seed, Exits::several, tally);
+  else if (class_name == "exits5") sampled(5, samples, seed, Exits::several, tally);
+  else terrain(size, holes, samples, seed, tally);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 
@@ -175,9 +223,22 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(tally.buildable),
               static_cast<unsigned long long>(tally.unbuildable),
               static_cast<unsigned long long>(tally.undecided));
+  std::printf("  sat: %llu disagreements, %llu undecided\n",
+              static_cast<unsigned long long>(tally.sat_disagreements),
+              static_cast<unsigned long long>(tally.sat_undecided));
   std::printf("  CSP compilers (node limit 200000): %llu disagreements, %llu undecided runs\n",
               static_cast<unsigned long long>(tally.csp_disagreements),
               static_cast<unsigned long long>(tally.csp_undecided));
+  std::printf("  removal-order search (limit %llu removals): %llu searched, %llu disagreements, "
+              "%llu over the limit\n",
+              static_cast<unsigned long long>(search_limit),
+              static_cast<unsigned long long>(tally.searched),
+              static_cast<unsigned long long>(tally.search_disagreements),
+              static_cast<unsigned long long>(tally.search_over_limit));
+  if (tally.smallest_over_limit)
+    std::printf("  smallest structure needing more (%zu locations):\n%s",
+                tally.smallest_over_limit->location_count(),
+                format_structure(*tally.smallest_over_limit).c_str());
   std::printf("  exact decided by:");
   for (const auto& [phase, count] : tally.decided_by)
     std::printf(" %s %llu;", phase.c_str(), static_cast<unsigned long long>(count));
