@@ -87,8 +87,8 @@ void study(const Structure& s, Tally& tally) {
     if (r.status == CompileStatus::undecided) ++tally.csp_undecided;
     else if (r.status != exact.status) ++tally.csp_disagreements;
   }
-  // The removal-order search applies where exits-first disassembly can start at all.
-  if (!check_exits(s) && !check_connected(s)) {
+  // The removal-order search applies where the certificates it assumes find nothing.
+  if (!check_exits(s) && !check_connected(s) && !check_biconnected(s)) {
     ++tally.searched;
     CompileOptions budget;
     budget.node_limit = search_limit + 1;

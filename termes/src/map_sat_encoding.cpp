@@ -107,9 +107,31 @@ bool MapSatEncoding::write(ClauseSink& sink, StopCondition* stop) {
   if (!write_faces(sink, traversable_faces_, stop)) return false;
   for (Index v = 0; v < structure_.cell_count(); ++v) {
     if (stop_now(stop, v)) return false;
-    if (structure_.is_location(v)) write_location(sink, v);
+    if (!structure_.is_location(v)) continue;
+    write_location(sink, v);
+    if (options_.block_cycles) write_block_cycle(sink, v);
   }
   return true;
+}
+
+void MapSatEncoding::write_block_cycle(ClauseSink& sink, Index centre) const {
+  const Cell c = structure_.cell(centre);
+  if (c.row == 0 || c.col == 0 || c.row + 1 >= structure_.rows() || c.col + 1 >= structure_.cols())
+    return;
+  std::array<Index, 8> ring{};  // clockwise from the north-west corner
+  const int dr[8] = {-1, -1, -1, 0, 1, 1, 1, 0}, dc[8] = {-1, 0, 1, 1, 1, 0, -1, -1};
+  for (int k = 0; k < 8; ++k) {
+    ring[k] = structure_.index(static_cast<std::uint32_t>(static_cast<int>(c.row) + dr[k]),
+                               static_cast<std::uint32_t>(static_cast<int>(c.col) + dc[k]));
+    if (!structure_.is_location(ring[k])) return;
+  }
+  std::array<Literal, 8> clockwise{}, counterclockwise{};
+  for (int k = 0; k < 8; ++k) {
+    clockwise[k] = -points(ring[k], ring[(k + 1) % 8]);
+    counterclockwise[k] = -points(ring[(k + 1) % 8], ring[k]);
+  }
+  emit(sink, clockwise);
+  emit(sink, counterclockwise);
 }
 
 bool MapSatEncoding::write_faces(ClauseSink& sink, FaceSystem& system, StopCondition* stop) const {

@@ -17,6 +17,7 @@ namespace termes {
 std::vector<std::pair<std::string, std::string>> sat_parameters() {
   return {{"phases", "away-from-start (default), hints or none: the value tried first per edge"},
           {"implied", "switches (default), both-ways or none: implied constraints per face"},
+          {"blocks", "off (default) or on: no directed eight-cycle around any inner location"},
           {"configuration", "default, plain, sat or unsat: CaDiCaL's configuration"},
           {"cadical", "comma-separated CaDiCaL options NAME=VALUE, e.g. elim=0,probe=0"}};
 }
@@ -121,6 +122,7 @@ MapSatEncodingOptions encoding_options(const CompileOptions& options) {
   encoding.face_switches = implied != "none";
   encoding.face_switches_on_squares = implied != "large-faces";
   encoding.traversable_faces = implied == "traversable-faces";
+  encoding.block_cycles = parameter(options, "blocks", "off", {"off", "on"}) == "on";
   encoding.face_switches_both_ways = implied == "both-ways";
   return encoding;
 }

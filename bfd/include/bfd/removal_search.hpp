@@ -1,4 +1,5 @@
-// The complete phase of the exact compiler: a depth-first search over removal orders
+// The former complete phase of the exact compiler, now an independent cross-check in the tests and
+// the completeness study: a depth-first search over removal orders
 // (FACTS.md 2, Sec. 6.1 read both ways: a valid map exists iff some removal order from the exits
 // satisfies the removal conditions of Alg. 1 at every step). See docs/compilers.md, "exact",
 // for why it is sound and complete.
@@ -43,7 +44,10 @@ struct RemovalSearchOutcome {
 std::vector<std::uint32_t> distances_from_start(const Structure& structure);
 
 // Searches removal orders of a well-formed structure whose exits are not neighbours and not
-// between two locations (check_exits), and whose traversable graph is connected. Candidates are
+// between two locations (check_exits), and whose traversable graph is connected and has no cut
+// vertex once the start is joined to the exits (check_connected, check_biconnected): the exact
+// compiler always ran those certificates first, and without them the search can accept an
+// order from a start whose only traversable neighbour is an exit. Candidates are
 // tried farthest from the start first (breadth-first distance along traversable steps), ties by
 // index. Node count for `stop` = removals tried.
 RemovalSearchOutcome search_removal_order(const Structure& structure, StopCondition& stop,

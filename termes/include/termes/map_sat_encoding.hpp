@@ -55,6 +55,10 @@ struct MapSatEncodingOptions {
   // traversable way in and out and no opposite traversable inputs, so each face of T has at
   // most k rising angles too. Needs face_switches.
   bool traversable_faces = false;
+  // Around every location whose eight surrounding cells are all locations, the eight-edge
+  // cycle bounding its four unit squares is not directed either (two clauses): implied by the
+  // four faces and the local conditions at the centre (docs/compilers.md, "sat").
+  bool block_cycles = false;
   // Guard the local conditions of each location by a selector variable: the clause is active
   // when the selector is assumed true. For explaining unbuildability by a core of locations.
   bool location_selectors = false;
@@ -105,6 +109,7 @@ class MapSatEncoding {
 
  private:
   void write_location(ClauseSink& sink, Index v) const;
+  void write_block_cycle(ClauseSink& sink, Index centre) const;
   // The faces of G or of T with the first auxiliary variable of each face's counter; `skip`
   // marks faces of T that are faces of G as well (written once, with G).
   struct FaceSystem {
