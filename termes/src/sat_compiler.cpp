@@ -257,6 +257,7 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
           result.highlighted = conflict->locations;
           stats.extra.emplace_back("conflict_locations", static_cast<double>(conflict->locations.size()));
           stats.extra.emplace_back("conflict_proved_minimal", conflict->proved_minimal ? 1 : 0);
+          stats.extra.emplace_back("explain_solver_calls", static_cast<double>(conflict->solver_calls));
         } else {
           result.reason += fmt::format(
               "\n(no smaller set of conflicting locations was found within {:.3g} s)",
@@ -279,21 +280,32 @@ namespace {
 class SubsetSolver {
  public:
   SubsetSolver(const Structure& s, StopCondition& stop)
-      : structure_(s), encoding_(s, selector_options()), solver_(&stop, "explaining") {
+      : structure_(s), stop_(stop), encoding_(s, selector_options()), solver_(&stop, "explaining") {
     solver_.reserve(encoding_.variable_count());
     encoding_.write(solver_);
   }
 
-  enum class Verdict { satisfiable, unsatisfiable, stopped };
-  // On unsatisfiable, `core` receives a subset of `locations` that is unsatisfiable too.
-  Verdict solve(std::span<const Index> locations, std::vector<Index>* core = nullptr) {
+  // stopped: the StopCondition said so; unknown: the query's own budget ran out.
+  enum class Verdict { satisfiable, unsatisfiable, stopped, unknown };
+  // On unsatisfiable, `core` receives a subset of `locations` that is unsatisfiable too. With a
+  // budget, each solve gets at most that many conflicts and at most 5000 cycle cuts are tried.
+  // With `acyclic_models`, satisfiable means "by an acyclic orientation" (models are cut until
+  // one is acyclic); without, any model of the clauses counts, which is weaker than acyclicity,
+  // so only the verdict unsatisfiable is then a proof.
+  Verdict solve(std::span<const Index> locations, std::vector<Index>* core = nullptr,
+                int conflict_budget = 0, bool acyclic_models = true) {
     std::vector<Literal> assumptions;
     assumptions.reserve(locations.size());
     for (const Index v : locations)
       if (const Literal selector = encoding_.selector(v); selector != 0) assumptions.push_back(selector);
-    for (;;) {
+    for (int cuts = 0;; ++cuts) {
+      if (conflict_budget > 0) {
+        if (cuts >= 5000) return Verdict::unknown;
+        solver_.limit_next_solve(conflict_budget);
+      }
       switch (solver_.solve(assumptions)) {
-        case SatSolver::Outcome::stopped: return Verdict::stopped;
+        case SatSolver::Outcome::stopped:
+          return stop_.should_stop_now(0) ? Verdict::stopped : Verdict::unknown;
         case SatSolver::Outcome::unsatisfiable:
           if (core) {
             core->clear();
@@ -303,6 +315,7 @@ class SubsetSolver {
           }
           return Verdict::unsatisfiable;
         case SatSolver::Outcome::satisfiable: {
+          if (!acyclic_models) return Verdict::satisfiable;
           // Locations outside the set are free, so a model may have cycles with no directed
           // face (around a free source or sink): cut them until the model is acyclic.
           const Map map = encoding_.decode([&](Literal l) { return solver_.value(l); });
@@ -323,6 +336,7 @@ class SubsetSolver {
     return o;
   }
   const Structure& structure_;
+  StopCondition& stop_;
   MapSatEncoding encoding_;
   SatSolver solver_;
 };
@@ -343,33 +357,50 @@ std::optional<ConflictingLocations> find_conflicting_locations(const Structure& 
   std::vector<Index> core;
   if (solver.solve(all_locations(structure), &core) != SubsetSolver::Verdict::unsatisfiable)
     return std::nullopt;
-  // Deletion: drop one location at a time; if the rest still conflicts, keep the (possibly
-  // smaller) new core, otherwise the location is necessary. A location found necessary stays
-  // necessary in every smaller core (a core without it would lie in a satisfiable set).
-  std::vector<std::uint8_t> necessary(structure.cell_count(), 0);
+  // Shrinking by deletion, in blocks first (as in QuickXplain, Junker 2004): drop a block of
+  // locations; if the rest still conflicts, keep the (possibly much smaller) new core. Blocks
+  // halve down to single locations. While blocks are large, a query only asks whether the
+  // clauses are satisfiable at all (quick: no cycle cuts), which proves nothing when they are;
+  // single locations are asked properly: if the rest is satisfied by an acyclic orientation, the
+  // location is necessary, and it stays necessary in every smaller core (a core without it would
+  // lie in a satisfiable set). Each query gets a conflict budget, so that one hard query does not
+  // use up the time: a location whose query ran out is kept, unproved.
+  constexpr int query_budget = 100000;
+  std::vector<std::uint8_t> necessary(structure.cell_count(), 0), unproved(structure.cell_count(), 0);
   bool stopped = false;
-  for (;;) {
-    const auto candidate = std::find_if(core.begin(), core.end(), [&](Index v) { return !necessary[v]; });
-    if (candidate == core.end()) break;
-    std::vector<Index> rest;
-    rest.reserve(core.size() - 1);
+  std::size_t block = std::max<std::size_t>(1, core.size() / 2);
+  while (!stopped) {
+    bool shrunk = false;
+    std::vector<Index> open;
     for (const Index v : core)
-      if (v != *candidate) rest.push_back(v);
-    std::vector<Index> smaller;
-    const Index dropped = *candidate;
-    const SubsetSolver::Verdict verdict = solver.solve(rest, &smaller);
-    if (verdict == SubsetSolver::Verdict::stopped) {
-      stopped = true;
-      break;
+      if (!necessary[v] && !unproved[v]) open.push_back(v);
+    if (open.empty()) break;
+    block = std::min(block, open.size());
+    for (std::size_t first = 0; first < open.size() && !shrunk && !stopped; first += block) {
+      const std::size_t last = std::min(open.size(), first + block);
+      std::vector<std::uint8_t> dropped(structure.cell_count(), 0);
+      for (std::size_t k = first; k < last; ++k) dropped[open[k]] = 1;
+      std::vector<Index> rest;
+      for (const Index v : core)
+        if (!dropped[v]) rest.push_back(v);
+      std::vector<Index> smaller;
+      const SubsetSolver::Verdict verdict = solver.solve(rest, &smaller, query_budget, block == 1);
+      if (verdict == SubsetSolver::Verdict::stopped) {
+        stopped = true;
+      } else if (verdict == SubsetSolver::Verdict::unsatisfiable) {
+        core = std::move(smaller);
+        shrunk = true;
+      } else if (block == 1) {
+        (verdict == SubsetSolver::Verdict::satisfiable ? necessary : unproved)[open[first]] = 1;
+      }
     }
-    if (verdict == SubsetSolver::Verdict::unsatisfiable) core = std::move(smaller);
-    else necessary[dropped] = 1;
+    if (!shrunk && block > 1) block /= 2;
   }
   ConflictingLocations conflict;
   conflict.locations = core;
   std::sort(conflict.locations.begin(), conflict.locations.end());
   conflict.proved_minimal =
-      !stopped && std::all_of(core.begin(), core.end(), [&](Index v) { return necessary[v] != 0; });
+      std::all_of(core.begin(), core.end(), [&](Index v) { return necessary[v] != 0; });
   conflict.solver_calls = solver.solve_calls();
   return conflict;
 }
@@ -382,7 +413,8 @@ std::optional<bool> local_conditions_satisfiable(const Structure& structure,
   switch (solver.solve(locations)) {
     case SubsetSolver::Verdict::satisfiable: return true;
     case SubsetSolver::Verdict::unsatisfiable: return false;
-    case SubsetSolver::Verdict::stopped: break;
+    case SubsetSolver::Verdict::stopped:
+    case SubsetSolver::Verdict::unknown: break;
   }
   return std::nullopt;
 }
@@ -402,7 +434,8 @@ std::string describe(const Structure& structure, const ConflictingLocations& con
       conflict.locations.size(), cells,
       conflict.proved_minimal ? "proved minimal: without any one of them the others can be "
                                 "satisfied"
-                              : "not proved minimal (the shrinking was stopped by its time budget)");
+                              : "not proved minimal (the shrinking ran out of time, or some "
+                                "queries out of their budget)");
 }
 
 std::unique_ptr<Compiler> make_sat_compiler() { return std::make_unique<SatCompiler>(); }

@@ -52,6 +52,8 @@ bool SatSolver::set_option(const std::string& name, int value) {
   return CaDiCaL::Solver::is_valid_option(name.c_str()) && solver_->set(name.c_str(), value);
 }
 
+void SatSolver::limit_next_solve(int conflicts) { solver_->limit("conflicts", conflicts); }
+
 bool SatSolver::configure(const std::string& name) {
   return CaDiCaL::Solver::is_valid_configuration(name.c_str()) && solver_->configure(name.c_str());
 }

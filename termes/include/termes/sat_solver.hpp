@@ -38,6 +38,9 @@ class SatSolver final : public ClauseSink {
   // A CaDiCaL configuration (default, plain, sat, unsat); false if unknown. Before any clause.
   bool configure(const std::string& name);
 
+  // At most this many conflicts in the next solve() only (it then returns stopped).
+  void limit_next_solve(int conflicts);
+
   enum class Outcome { satisfiable, unsatisfiable, stopped };
   Outcome solve(std::span<const Literal> assumptions = {});
   // After satisfiable: the model's value of a literal.
