@@ -142,34 +142,28 @@ bool properties_3_and_4_hold(const Structure& structure, std::span<const Directi
 
 namespace {
 
-// Property 1 as a partial constraint (Sec. 4 and 5: "no cycle" on partial assignments). Every
-// assignment adds the edges it directs to a dynamic topological order (Pearce & Kelly 2006), which
-// rejects an edge closing a cycle after searching only the affected region; undoing an assignment
-// removes its edges in O(1) each. Location-CSP directs each edge twice (once from each endpoint);
-// the second time the edge is already present and is skipped. Also the place where progress is
-// reported, since it hears about every fixed variable.
-class NoCycleConstraint final : public csp::PartialConstraint {
+// What the partial constraints that follow the map edge by edge share: each assignment directs
+// the edges of its variable (Location-CSP directs every edge twice, once from each end; the
+// second time the edge is already there and skipped), the edges an accepted assignment added
+// are undone newest first, and progress is reported, since these hear about every fixed
+// variable.
+class EdgeByEdgeConstraint : public csp::PartialConstraint {
  public:
-  NoCycleConstraint(const MapCspModel& model, std::vector<csp::Variable> scope,
-                    std::span<const Index> initial_order)
-      : PartialConstraint("no cycle (Property 1)", std::move(scope)),
-        model_(model),
-        order_(model.structure(), initial_order) {}
+  EdgeByEdgeConstraint(std::string name, const MapCspModel& model, std::vector<csp::Variable> scope)
+      : PartialConstraint(std::move(name), std::move(scope)), model_(model) {}
 
-  const DynamicTopologicalOrder& order() const { return order_; }
-
-  bool on_assign(const csp::DomainView&, csp::Variable x, csp::Value v) override {
+  bool on_assign(const csp::DomainView&, csp::Variable x, csp::Value v) final {
     std::array<DirectedEdge, 4> edges;
     const std::size_t count = model_.directed_edges(x, v, edges);
     std::uint8_t added = 0;
     for (std::size_t k = 0; k < count; ++k) {
-      if (order_.has_edge(edges[k].from, edges[k].to)) continue;
-      if (!order_.add_edge(edges[k].from, edges[k].to)) {
-        remove_newest_edges(added);  // a rejected call leaves no trace
-        return false;
+      switch (add(edges[k])) {
+        case Added::already: break;
+        case Added::added: ++added; break;
+        case Added::rejected:
+          for (; added > 0; --added) remove_newest();  // a rejected call leaves no trace
+          return false;
       }
-      added_edges_.push_back(edges[k]);
-      ++added;
     }
     added_per_assignment_.push_back(added);
     if ((++assignments_ & 1023u) == 0 && model_.progress() != nullptr)
@@ -178,37 +172,62 @@ class NoCycleConstraint final : public csp::PartialConstraint {
     return true;
   }
 
-  void on_unassign(const csp::DomainView&, csp::Variable, csp::Value) override {
-    remove_newest_edges(added_per_assignment_.back());
+  void on_unassign(const csp::DomainView&, csp::Variable, csp::Value) final {
+    for (std::uint8_t n = added_per_assignment_.back(); n > 0; --n) remove_newest();
     added_per_assignment_.pop_back();
   }
 
- private:
-  void remove_newest_edges(std::size_t count) {
-    for (; count > 0; --count) {
-      order_.remove_edge(added_edges_.back().from, added_edges_.back().to);
-      added_edges_.pop_back();
-    }
-  }
+ protected:
+  enum class Added { already, added, rejected };
+  // Directs one edge; `rejected` must leave no trace of it.
+  virtual Added add(const DirectedEdge& edge) = 0;
+  // Undoes the newest edge that add() accepted.
+  virtual void remove_newest() = 0;
+  const MapCspModel& model() const { return model_; }
 
+ private:
   const MapCspModel& model_;
-  DynamicTopologicalOrder order_;
-  std::vector<DirectedEdge> added_edges_;           // newest last
   std::vector<std::uint8_t> added_per_assignment_;  // one entry per accepted on_assign
   std::uint64_t assignments_ = 0;
+};
+
+// Property 1 as a partial constraint (Sec. 4 and 5: "no cycle" on partial assignments). Every
+// assignment adds the edges it directs to a dynamic topological order (Pearce & Kelly 2006), which
+// rejects an edge closing a cycle after searching only the affected region; undoing an assignment
+// removes its edges in O(1) each.
+class NoCycleConstraint final : public EdgeByEdgeConstraint {
+ public:
+  NoCycleConstraint(const MapCspModel& model, std::vector<csp::Variable> scope,
+                    std::span<const Index> initial_order)
+      : EdgeByEdgeConstraint("no cycle (Property 1)", model, std::move(scope)),
+        order_(model.structure(), initial_order) {}
+
+  const DynamicTopologicalOrder& order() const { return order_; }
+
+ private:
+  Added add(const DirectedEdge& edge) override {
+    if (order_.has_edge(edge.from, edge.to)) return Added::already;
+    if (!order_.add_edge(edge.from, edge.to)) return Added::rejected;
+    added_edges_.push_back(edge);
+    return Added::added;
+  }
+  void remove_newest() override {
+    order_.remove_edge(added_edges_.back().from, added_edges_.back().to);
+    added_edges_.pop_back();
+  }
+
+  DynamicTopologicalOrder order_;
+  std::vector<DirectedEdge> added_edges_;  // newest last
 };
 
 // Property 1 by the faces of the location graph (docs/compilers.md, "sat"; the option "faces"
 // of AcyclicityCheck). Per face it counts the assigned edges, how many of them agree with the
 // face's walk, and the rising angles between two assigned consecutive darts; it rejects a face
-// that becomes a directed cycle or gets more than k rising angles. Each assignment's newly
-// directed edges are remembered for the undo (Location-CSP directs every edge from both ends;
-// the second time it is already directed and skipped).
-class FaceConstraint final : public csp::PartialConstraint {
+// that becomes a directed cycle or gets more than k rising angles (k exits).
+class FaceConstraint final : public EdgeByEdgeConstraint {
  public:
   FaceConstraint(const MapCspModel& model, std::vector<csp::Variable> scope)
-      : PartialConstraint("faces (Property 1)", std::move(scope)),
-        model_(model),
+      : EdgeByEdgeConstraint("faces (Property 1)", model, std::move(scope)),
         edges_(model.structure()),
         rising_limit_(static_cast<unsigned>(model.structure().exits().size())),
         dart_assigned_(2 * edges_.count(), 0),
@@ -230,42 +249,29 @@ class FaceConstraint final : public csp::PartialConstraint {
     }
   }
 
-  bool on_assign(const csp::DomainView&, csp::Variable x, csp::Value v) override {
-    std::array<DirectedEdge, 4> directed;
-    const std::size_t count = model_.directed_edges(x, v, directed);
-    std::uint8_t added = 0;
-    bool violated = false;
-    for (std::size_t k = 0; k < count && !violated; ++k) {
-      const Structure& s = model_.structure();
-      const LocationEdges::Id e = edges_.toward(directed[k].from,
-                                                direction_between(s, directed[k].from, directed[k].to));
-      if (dart_assigned_[forward_dart(e)]) continue;
-      forward_[e] = edges_.first(e) == directed[k].from;
-      violated = !assign(e);
-      assigned_.push_back(e);
-      ++added;
-    }
-    if (violated) {
-      undo(added);
-      return false;
-    }
-    added_per_assignment_.push_back(added);
-    if ((++assignments_ & 1023u) == 0 && model_.progress() != nullptr)
-      model_.progress()->report("search: variables assigned", added_per_assignment_.size(),
-                                model_.csp_model().variable_count());
-    return true;
-  }
-
-  void on_unassign(const csp::DomainView&, csp::Variable, csp::Value) override {
-    undo(added_per_assignment_.back());
-    added_per_assignment_.pop_back();
-  }
-
  private:
   struct Face {
     std::uint32_t length = 0, assigned = 0, agreeing = 0, rising = 0;
     bool passes_an_edge_twice = false;  // never a directed cycle
   };
+
+  Added add(const DirectedEdge& edge) override {
+    const Direction d = direction_between(model().structure(), edge.from, edge.to);
+    const LocationEdges::Id e = edges_.toward(edge.from, d);
+    if (dart_assigned_[forward_dart(e)]) return Added::already;
+    forward_[e] = edges_.first(e) == edge.from;
+    if (!assign(e)) {
+      unassign(e);
+      return Added::rejected;
+    }
+    assigned_.push_back(e);
+    return Added::added;
+  }
+  void remove_newest() override {
+    unassign(assigned_.back());
+    assigned_.pop_back();
+  }
+
   bool agrees(Dart d) const { return forward_[edge_of(d)] == ((d & 1u) == 0); }
   // +1 or -1 to the counts of the face of dart d, for d becoming (un)assigned; returns whether
   // the face is still fine.
@@ -297,24 +303,15 @@ class FaceConstraint final : public csp::PartialConstraint {
       count(d, -1);
     }
   }
-  void undo(std::size_t edges) {
-    for (; edges > 0; --edges) {
-      unassign(assigned_.back());
-      assigned_.pop_back();
-    }
-  }
 
-  const MapCspModel& model_;
   LocationEdges edges_;
   unsigned rising_limit_;
   std::vector<Face> faces_;
   std::vector<LocationGraphFaces::Id> face_of_dart_;
   std::vector<Dart> next_dart_, previous_dart_;
   std::vector<std::uint8_t> dart_assigned_;
-  std::vector<std::uint8_t> forward_;  // per edge, while assigned: points east or south
-  std::vector<LocationEdges::Id> assigned_;        // newest last
-  std::vector<std::uint8_t> added_per_assignment_;  // one entry per accepted on_assign
-  std::uint64_t assignments_ = 0;
+  std::vector<std::uint8_t> forward_;       // per edge, while assigned: points east or south
+  std::vector<LocationEdges::Id> assigned_;  // newest last
 };
 
 }  // namespace
