@@ -1,4 +1,4 @@
-// bfd-planar: Alg. 1 (Sec. 6) with the planar face test for cut vertices (FACTS.md 6).
+// bfd-planar: Alg. 1 (Sec. 6) with the planar face test for cut vertices (fact 6 of docs/compilers.md).
 #include "bfd/planar.hpp"
 
 #include <limits>

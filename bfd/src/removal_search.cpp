@@ -14,7 +14,7 @@ namespace termes::bfd {
 
 namespace {
 
-// The cut-vertex test of bfd-planar (FACTS.md 6, docs/compilers.md; the geometry is
+// The cut-vertex test of bfd-planar (fact 6 of docs/compilers.md; the geometry is
 // CornerSquares) with the faces in disjoint sets that can be rolled back, so that the search can
 // undo removals.
 class UndoableFaces {

@@ -7,7 +7,7 @@ namespace termes {
 
 namespace {
 
-// The sink/source condition (FACTS 4) on partial assignments. Sec. 4 checks it once all edges of
+// The sink/source condition (fact 4 of docs/compilers.md) on partial assignments. Sec. 4 checks it once all edges of
 // a location are assigned; only the traversable ones matter, so its scope is the traversable
 // edges and it checks both endpoints whenever one of them gets fixed: the location fails as soon as no traversable edge can still point in (unless
 // it is the start) or out (unless it is an exit), which is exactly the moment its last such
@@ -15,7 +15,7 @@ namespace {
 class SinkSourceCondition final : public csp::PartialConstraint {
  public:
   SinkSourceCondition(const EdgeCspModel& model, std::vector<csp::Variable> scope)
-      : PartialConstraint("sink/source condition (FACTS 4)", std::move(scope)), model_(model) {
+      : PartialConstraint("sink/source condition", std::move(scope)), model_(model) {
     const Structure& s = model.structure();
     neighbourhoods_.resize(s.cell_count());
     for (Index i = 0; i < s.cell_count(); ++i)

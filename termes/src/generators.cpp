@@ -43,7 +43,7 @@ namespace {
 // The map with every edge pointing east or south: valid for an n x n grid with the start at the
 // top-left and the exit at the bottom-right whenever every location but the start has a
 // traversable west or north neighbour and every location but the exit a traversable east or south
-// neighbour (acyclic, inputs only from west and north; Properties 3 and 4 then follow, FACTS 4).
+// neighbour (acyclic, inputs only from west and north; Properties 3 and 4 then follow, fact 4 of docs/compilers.md).
 Map east_south_map(const Structure& s) {
   Map map(s);
   for_each_adjacent_pair(s, [&](Index a, Index b) { map.set_edge(a, b); });

@@ -70,9 +70,9 @@ std::string explain_no_valid_choice(const Structure& s, Index location,
                        cell);
   if (!here.is_start && !here.is_exit && std::popcount(here.traversable) < 2)
     return fmt::format("{} has only one traversable neighbour, but needs a traversable incoming "
-                       "and a traversable outgoing edge (FACTS 4)", cell);
+                       "and a traversable outgoing edge", cell);
   return fmt::format("no choice of incoming and outgoing edges at {} satisfies Property 2 and "
-                     "the sink/source condition (FACTS 4)", cell);
+                     "the sink/source condition (a traversable way in and out)", cell);
 }
 
 std::vector<std::uint32_t> start_distances(const Structure& structure) {
@@ -371,7 +371,7 @@ void MapCspModel::add_shared_constraints() {
     topological_order_ = &no_cycle.order();
   }
   // Properties 3 and 4 (Sec. 4: the global constraint). With the partial constraints they already
-  // follow (FACTS 4), but a location without any edge is seen by no partial constraint.
+  // follow (fact 4 of docs/compilers.md), but a location without any edge is seen by no partial constraint.
   model_.add_global("Properties 3 and 4 (reachability)", [this](const csp::DomainView& domains) {
     return properties_3_and_4_hold(structure_, outgoing_directions(domains));
   });

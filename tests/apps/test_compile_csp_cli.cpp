@@ -21,7 +21,7 @@ std::string write_structure(const std::string& name, const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("termes compile with a CSP compiler: 0 and a map for DEVELOPERS.md's structure",
+TEST_CASE("termes compile with a CSP compiler: 0 and a map for the bundled example",
           "[cli][csp-compilers]") {
   for (const std::string compiler : csp_compilers) {
     INFO(compiler);

@@ -1,5 +1,5 @@
 // The connectivity tests of Alg. 1 (Sec. 6) against plain breadth-first connectivity: the planar
-// face test (FACTS.md 6) and the spanning-tree test on many random removal sequences, and the
+// face test (fact 6 of docs/compilers.md) and the spanning-tree test on many random removal sequences, and the
 // planar faces on small hand-made examples.
 #include <vector>
 

@@ -137,7 +137,7 @@ TEST_CASE("walkthrough: a dead end gets BFD stuck whatever the retry policy", "[
   CHECK(contains(result.reason, "(0,1): would disconnect the unvisited part"));
 }
 
-TEST_CASE("FACTS.md 1: the smallest known buildable structure on which Alg. 1 gets stuck",
+TEST_CASE("fact 1: the smallest known buildable structure on which Alg. 1 gets stuck",
           "[bfd][stuck]") {
   const Structure s = parse(
       "1S 1 1 1 1\n"

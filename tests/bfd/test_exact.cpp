@@ -72,7 +72,7 @@ TEST_CASE("exact is registered first, complete, and the default", "[exact]") {
 }
 
 TEST_CASE("exact compiles the buildable structures on which Alg. 1 gets stuck", "[exact]") {
-  // DEVELOPERS.md, FACTS.md 1, and the smallest found by the completeness study (9 locations).
+  // The README example, fact 1 of docs/compilers.md and the smallest found by the completeness study (9 locations).
   for (const char* text : {"1 1S 2 2E\n1 1 3 3\n1 1 1 3\n2 1 1 2\n",
                            "1S 1 1 1 1\n2 1 1 1 1\n3 3 1 2 1\n3 3 3 3 1E\n",
                            "1E 2S 1\n2 3 1\n1 1 1\n"}) {

@@ -3,7 +3,7 @@
 // in which each location, when placed, has a traversable neighbour already placed (unless it is
 // the start), has a traversable neighbour not yet placed (unless it is an exit; an exit comes
 // after all its neighbours), and does not already have both west and east, or both north and
-// south, neighbours placed (FACTS 3). Edges point from earlier to later. Memoised on the set of
+// south, neighbours placed (fact 3 of docs/compilers.md). Edges point from earlier to later. Memoised on the set of
 // placed locations; fine for up to about 25 locations (at most 40).
 #pragma once
 

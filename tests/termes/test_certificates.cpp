@@ -67,7 +67,7 @@ TEST_CASE("forced opposing inputs: the ramp of a raft", "[certificates]") {
   CHECK_FALSE(brute_force_map(s));
 }
 
-TEST_CASE("the structure of DEVELOPERS.md has no certificate (it is buildable)", "[certificates]") {
+TEST_CASE("the bundled example has no certificate (it is buildable)", "[certificates]") {
   const Structure s = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/developers.txt");
   CHECK_FALSE(find_unbuildability_certificate(s));
 }

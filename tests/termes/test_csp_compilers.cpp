@@ -9,7 +9,8 @@
 //  * random samples: 3x3 grids with heights 1..3 and other start/exit pairs (also two exits),
 //    and 3x4 / 4x4 grids with holes, also with every generic ordering;
 //  * beyond the oracle's reach, perturbed random buildable 7x7 grids, where the two must agree;
-// and run on the generated families, the DEVELOPERS.md structure, and under limits.
+// and run on the generated families, the bundled example (docs/examples/developers.txt), and
+// under limits.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -165,7 +166,7 @@ TEST_CASE("small cases: maps, and unbuildable with a reason", "[csp-compilers]")
     const Compiler& c = compiler_named(name);
     CHECK(run_compiler(c, parse("1S 1E\n")).status == CompileStatus::map);
     CHECK(run_compiler(c, parse("1S\n2\n3E\n")).status == CompileStatus::map);
-    // FACTS 1: buildable although BFD with a FIFO frontier gets stuck.
+    // Fact 1 of docs/compilers.md: buildable although BFD with a FIFO frontier gets stuck.
     CHECK(run_compiler(c, parse("1S 1 1 1 1\n2 1 1 1 1\n3 3 1 2 1\n3 3 3 3 1E\n")).status ==
           CompileStatus::map);
 
@@ -195,7 +196,7 @@ TEST_CASE("small cases: maps, and unbuildable with a reason", "[csp-compilers]")
   CHECK_THAT(location.reason, Catch::Contains("to the 13 locations satisfies Properties 1-5"));
 }
 
-TEST_CASE("the structure of DEVELOPERS.md is compiled by both", "[csp-compilers]") {
+TEST_CASE("the bundled example is compiled by both", "[csp-compilers]") {
   const Structure s = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/developers.txt");
   for (const std::string& name : csp_compilers) {
     INFO(name);

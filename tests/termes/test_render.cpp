@@ -18,7 +18,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 }
 }  // namespace
 
-TEST_CASE("ASCII: the DEVELOPERS.md structure with its hand-made map", "[render]") {
+TEST_CASE("ASCII: the bundled example with its hand-made map", "[render]") {
   const Structure s = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/developers.txt");
   const MapFile file = read_map_file(TERMES_SOURCE_DIR "/docs/examples/developers-map.json");
   RenderOptions options;

@@ -43,7 +43,7 @@ TEST_CASE("the paper's Fig. 3 setting: a 3 x 3 square, start (0,0), exit (2,2)",
   CHECK(report.lines().empty());
 }
 
-TEST_CASE("the structure of DEVELOPERS.md with its hand-made map is valid", "[validator]") {
+TEST_CASE("the bundled example with its hand-made map is valid", "[validator]") {
   const Structure s = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/developers.txt");
   const MapFile file = read_map_file(TERMES_SOURCE_DIR "/docs/examples/developers-map.json");
   REQUIRE_NOTHROW(require_same_structure(file, s, "developers-map.json"));

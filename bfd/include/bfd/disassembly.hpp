@@ -1,7 +1,7 @@
 // Breadth-first disassembly (Sec. 6, Alg. 1 of Deng, Hua, Napp, Petersen 2018): the one loop
 // shared by bfd0, bfd and bfd-planar (and the pieces the exact compiler reuses).
 //
-// Disassembly reads the map backwards (FACTS.md 2, Sec. 6.1): locations are removed one by one,
+// Disassembly reads the map backwards (fact 2 of docs/compilers.md, Sec. 6.1): locations are removed one by one,
 // exits first and the start last, and every edge points from the later-removed to the
 // earlier-removed endpoint. A location v may be removed when
 //   - v is the start only if it is the last location left ("the start goes last");
@@ -32,7 +32,7 @@
 //     a whole pass over the frontier removed nothing. With on_rediscovery a location may have
 //     become removable after its last try (a non-traversable neighbour or a far-away part was
 //     removed) without being tried again: that is how Alg. 1 gets stuck on the buildable
-//     structures of FACTS.md 1 and docs/examples/developers.txt, which after_every_removal
+//     structures of fact 1 (docs/compilers.md) and docs/examples/developers.txt, which after_every_removal
 //     disassembles.
 //   - Before anything is removed the traversable graph of all locations must be connected
 //     (Property 4). If it is not, disassembly stops at once ("disconnected"): no removal order
@@ -106,7 +106,7 @@ constexpr unsigned direction_count(unsigned bits) {
 }
 
 // Which locations are removed ("visited" in the paper), in which order, and the map so far:
-// removing v directs its edges to the removed neighbours from v to them (FACTS.md 2: later to
+// removing v directs its edges to the removed neighbours from v to them (fact 2 of docs/compilers.md: later to
 // earlier), so once everything is removed the map is complete. Small on purpose: two bytes per
 // cell (a flag byte and the map) and the order; a backtracking search undoes removals with
 // restore_last().
@@ -384,7 +384,7 @@ DisassemblyOutcome disassemble(DisassemblyState& state, Frontier& frontier,
   return outcome;
 }
 
-// FACTS.md 2: the map of a complete removal order (every location exactly once): each edge
+// Fact 2 of docs/compilers.md: the map of a complete removal order (every location exactly once): each edge
 // points from the later-removed to the earlier-removed endpoint. (DisassemblyState::map() builds
 // the same map as it goes.)
 Map map_from_removal_order(const Structure& structure, std::span<const Index> order);

@@ -1,5 +1,5 @@
 // bfd-planar: breadth-first disassembly (Sec. 6, Alg. 1) with an exact cut-vertex test in
-// near-constant time from the planar embedding of the grid (FACTS.md 6; derivation in
+// near-constant time from the planar embedding of the grid (fact 6 of docs/compilers.md; derivation in
 // docs/compilers.md).
 #pragma once
 
@@ -15,7 +15,7 @@
 
 namespace termes::bfd {
 
-// The geometry of the planar cut-vertex test (FACTS.md 6, docs/compilers.md), shared by
+// The geometry of the planar cut-vertex test (fact 6 of docs/compilers.md), shared by
 // PlanarFaceConnectivity below and by the undoable faces of the exact compiler's search: the
 // (rows+1) x (cols+1) corner squares, which squares start in one face, and the squares in the
 // angles of a location.

@@ -1,6 +1,6 @@
 // The former complete phase of the exact compiler, now an independent cross-check in the tests and
 // the completeness study: a depth-first search over removal orders
-// (FACTS.md 2, Sec. 6.1 read both ways: a valid map exists iff some removal order from the exits
+// (fact 2 of docs/compilers.md, Sec. 6.1 read both ways: a valid map exists iff some removal order from the exits
 // satisfies the removal conditions of Alg. 1 at every step). See docs/compilers.md, "exact",
 // for why it is sound and complete.
 #pragma once

@@ -23,7 +23,7 @@ namespace termes {
 //  * Property 2 as binary constraints: at every location the two edges from opposite sides
 //    (west/east, north/south) must not both point in; forward checking on them is the paper's
 //    "row rule": once an edge points into a location, the opposite edge is forced outward;
-//  * the sink/source condition (FACTS 4) as a partial constraint: a location other than the start
+//  * the sink/source condition (fact 4 of docs/compilers.md) as a partial constraint: a location other than the start
 //    whose traversable edges all point out, or other than an exit whose traversable edges all
 //    point in, is rejected as soon as the last of them is assigned;
 //  * no cycle (partial) and Properties 3 and 4 (global), shared with Location-CSP (map_csp.hpp).

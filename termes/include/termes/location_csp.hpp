@@ -17,7 +17,7 @@ namespace termes {
 // Variables: one per location, in row-major order. Value: the set of its outgoing directions as
 // bits (1 << Direction); the edges to its other neighbours point in. Domain: locally_valid_choices
 // (map_csp.hpp): every such set that satisfies, at that location alone, Property 2 (no inputs from both west and east or both
-// north and south), the sink/source condition (FACTS 4: a traversable input unless it is the
+// north and south), the sink/source condition (fact 4 of docs/compilers.md: a traversable input unless it is the
 // start, a traversable output unless it is an exit) and Property 5 (the start all out, an exit
 // all in).
 // Constraints:

@@ -1,7 +1,7 @@
 // What the two CSP models of a map share: Edge-CSP (Sec. 4, termes/edge_csp.hpp) and
 // Location-CSP (Sec. 5, termes/location_csp.hpp) differ only in their variables, domains and
 // binary constraints. Everything else is here, written once:
-//  * the local conditions at one location (Property 2 and the sink/source condition of FACTS 4),
+//  * the local conditions at one location (Property 2 and the sink/source condition of fact 4 in docs/compilers.md),
 //    from which Edge-CSP builds its binary and partial constraints and Location-CSP its domains;
 //  * the "no cycle" partial constraint (Property 1), incremental through a dynamic topological
 //    order (Pearce & Kelly 2006; termes/dynamic_topological_order.hpp);
@@ -72,7 +72,7 @@ constexpr bool has_opposing_inputs(DirectionMask incoming) {
   return both(Direction::west, Direction::east) || both(Direction::north, Direction::south);
 }
 
-// The sink/source condition (FACTS 4): a location other than the start needs a traversable
+// The sink/source condition (fact 4 of docs/compilers.md): a location other than the start needs a traversable
 // incoming edge, one other than an exit a traversable outgoing edge. Given the directions whose
 // edge can (still) be incoming and outgoing, true iff the condition can still be met.
 bool sink_source_satisfiable(const LocationNeighbourhood& location,
