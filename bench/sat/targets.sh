@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The performance targets of the sat compiler and of exact on terrain (docs/results.md, "sat"):
 # termes-bench runs every structure in a process of its own and records its peak memory.
-#   bench/sat/targets.sh [OUT_DIR]      (default bench/results/sat; about 40 minutes on 2 cores)
+#   bench/sat/targets.sh [OUT_DIR]      (default bench/results/sat; about 50 minutes on 2 cores)
 # The measurements of the encoding variants and of the CSP models' face constraints follow.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -34,5 +34,5 @@ for acyclicity in cycle-check faces; do
   run --compiler edge-csp,location-csp --family flat --sizes 10,32,100,316 --runs 3 \
       --time-limit 60 --set acyclicity=$acyclicity --csv "$out/csp-flat-$acyclicity.csv"
   run --compiler edge-csp,location-csp --family terrain --holes 0.05 --sizes 10,16,24,32 \
-      --runs 10 --time-limit 30 --set acyclicity=$acyclicity --csv "$out/csp-terrain-$acyclicity.csv"
+      --runs 5 --time-limit 10 --set acyclicity=$acyclicity --csv "$out/csp-terrain-$acyclicity.csv"
 done

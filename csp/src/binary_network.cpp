@@ -47,24 +47,43 @@ void apply_unary_constraints(const Model& model, DomainStore& domains) {
   }
 }
 
-BinaryNetwork::BinaryNetwork(const Model& model, const DomainStore& domains) : model_(model) {
+namespace {
+
+// Sorts `items` stably by key(item) < key_count, in linear time (counting sort).
+template <class Key>
+void counting_sort(std::vector<std::uint32_t>& items, std::uint32_t key_count, Key key,
+                   const BuildCheck& check) {
+  std::vector<std::uint32_t> start(key_count + std::size_t{1}, 0);
+  for (const std::uint32_t item : items) ++start[key(item) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  check();
+  std::vector<std::uint32_t> sorted(items.size());
+  for (const std::uint32_t item : items) sorted[start[key(item)]++] = item;
+  items = std::move(sorted);
+  check();
+}
+
+}  // namespace
+
+BinaryNetwork::BinaryNetwork(const Model& model, const DomainStore& domains,
+                             const BuildCheck& check)
+    : model_(model) {
   const std::vector<BinaryConstraint>& constraints = model.binary_constraints();
   for (std::uint32_t index = 0; index < constraints.size(); ++index) {
     if (constraints[index].x != constraints[index].y) {
       constraint_order_.push_back(index);
     }
   }
-  const auto by_pair = [&](std::uint32_t a, std::uint32_t b) {
-    const BinaryConstraint& ca = constraints[a];
-    const BinaryConstraint& cb = constraints[b];
-    return std::pair{lower_of(ca), upper_of(ca)} < std::pair{lower_of(cb), upper_of(cb)};
-  };
-  if (!std::is_sorted(constraint_order_.begin(), constraint_order_.end(), by_pair)) {
-    std::stable_sort(constraint_order_.begin(), constraint_order_.end(), by_pair);
-  }
+  check();
+  // By (lower, upper) variable, stably: two counting sorts (least significant key first) rather
+  // than a comparison sort, so that 10^6 variables take linear time.
+  const std::uint32_t variable_count = domains.variable_count();
+  counting_sort(constraint_order_, variable_count,
+                [&](std::uint32_t c) { return upper_of(constraints[c]); }, check);
+  counting_sort(constraint_order_, variable_count,
+                [&](std::uint32_t c) { return lower_of(constraints[c]); }, check);
 
   // One merged constraint per pair; two arcs each, laid out by source (counting sort).
-  const std::uint32_t variable_count = domains.variable_count();
   arc_begin_.assign(variable_count + std::size_t{1}, 0);
   std::vector<std::uint32_t> uppers;
   for (std::uint32_t first = 0; first < constraint_order_.size();) {
@@ -86,6 +105,7 @@ BinaryNetwork::BinaryNetwork(const Model& model, const DomainStore& domains) : m
   arcs_.resize(pairs_.size() * 2);
   std::vector<std::uint32_t> next_slot(arc_begin_.begin(), arc_begin_.end() - 1);
   for (std::uint32_t index = 0; index < pairs_.size(); ++index) {
+    if ((index & 0xffffu) == 0) check();
     const std::uint32_t lower = pairs_[index].lower;
     const std::uint32_t upper = uppers[index];
     std::uint32_t lower_to_upper = no_table;

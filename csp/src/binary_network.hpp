@@ -11,11 +11,13 @@
 // Larger pairs fall back to evaluating the predicates.
 
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "csp/model.hpp"
+#include "csp/solver.hpp"
 #include "domain_store.hpp"
 
 namespace csp::detail {
@@ -28,6 +30,14 @@ struct Arc {
   std::uint32_t pair;     // index of the merged pair constraint
 };
 
+/// Asked now and then while the solver's data structures are built (about a second for 10^6
+/// variables), so that the first solve's time limit and cancellation cover the building too. It
+/// throws BuildInterrupted to stop the building.
+using BuildCheck = std::function<void()>;
+struct BuildInterrupted {
+  SearchStatus status;  // time_limit or cancelled
+};
+
 class BinaryNetwork {
  public:
   static constexpr std::uint32_t no_table = UINT32_MAX;
@@ -35,7 +45,7 @@ class BinaryNetwork {
   static constexpr std::uint64_t max_table_words = std::uint64_t{1} << 24;
 
   /// `domains`: the initial domains (after unary constraints); used to size and fill tables.
-  BinaryNetwork(const Model& model, const DomainStore& domains);
+  BinaryNetwork(const Model& model, const DomainStore& domains, const BuildCheck& check);
 
   std::uint32_t arc_count() const { return static_cast<std::uint32_t>(arcs_.size()); }
   const Arc& arc(std::uint32_t index) const { return arcs_[index]; }

@@ -51,7 +51,7 @@ class IndexQueue {
 class WatchLists {
  public:
   void build(std::uint32_t variable_count,
-             std::vector<std::pair<std::uint32_t, std::uint32_t>> variable_item_pairs);
+             const std::vector<std::pair<std::uint32_t, std::uint32_t>>& variable_item_pairs);
   std::span<const std::uint32_t> of(std::uint32_t var) const {
     return {items_.data() + begin_[var], items_.data() + begin_[var + 1]};
   }
@@ -63,7 +63,8 @@ class WatchLists {
 
 class Engine {
  public:
-  explicit Engine(Model& model);
+  // `check` is asked between the building steps (see BuildCheck).
+  Engine(Model& model, const BuildCheck& check);
 
   SolveResult solve(const SolveOptions& options);
 

@@ -13,18 +13,28 @@
 namespace csp::detail {
 
 void WatchLists::build(std::uint32_t variable_count,
-                       std::vector<std::pair<std::uint32_t, std::uint32_t>> variable_item_pairs) {
-  std::sort(variable_item_pairs.begin(), variable_item_pairs.end());
-  variable_item_pairs.erase(std::unique(variable_item_pairs.begin(), variable_item_pairs.end()),
-                            variable_item_pairs.end());
+                       const std::vector<std::pair<std::uint32_t, std::uint32_t>>& variable_item_pairs) {
+  // Compressed rows by a counting sort (linear in the pairs: a partial constraint over 10^6
+  // variables makes 10^6 pairs). The pairs come in ascending item order, so each row is sorted
+  // and a repeated item is next to itself.
   begin_.assign(variable_count + std::size_t{1}, 0);
-  items_.clear();
-  items_.reserve(variable_item_pairs.size());
-  for (const auto& [var, item] : variable_item_pairs) {
-    ++begin_[var + 1];
-    items_.push_back(item);
-  }
+  for (const auto& [var, item] : variable_item_pairs) ++begin_[var + 1];
   std::partial_sum(begin_.begin(), begin_.end(), begin_.begin());
+  std::vector<std::uint32_t> slot(begin_.begin(), begin_.end() - 1);
+  std::vector<std::uint32_t> rows(variable_item_pairs.size());
+  for (const auto& [var, item] : variable_item_pairs)
+    if (slot[var] == begin_[var] || rows[slot[var] - 1] != item) rows[slot[var]++] = item;
+  // Close the gaps left by repeated items.
+  items_.clear();
+  items_.reserve(rows.size());
+  std::uint32_t row_begin = 0;
+  for (std::uint32_t var = 0; var < variable_count; ++var) {
+    const std::uint32_t end = slot[var];
+    row_begin = static_cast<std::uint32_t>(items_.size());
+    items_.insert(items_.end(), rows.begin() + begin_[var], rows.begin() + end);
+    begin_[var] = row_begin;
+  }
+  begin_[variable_count] = static_cast<std::uint32_t>(items_.size());
 }
 
 namespace {
@@ -51,10 +61,10 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> scope_pairs(
 
 }  // namespace
 
-Engine::Engine(Model& model)
+Engine::Engine(Model& model, const BuildCheck& check)
     : model_(model),
       initial_(initial_domains(model)),
-      network_(model, initial_),
+      network_(model, initial_, check),
       words_(initial_.words),
       sizes_(initial_.sizes),
       view_(words_, initial_.word_begin, sizes_, initial_.base) {
@@ -64,6 +74,7 @@ Engine::Engine(Model& model)
   for (const auto& propagator : model.propagators()) {
     propagators_.push_back(propagator.get());
   }
+  check();
   const std::uint32_t count = initial_.variable_count();
   partial_watch_.build(count, scope_pairs<PartialConstraint>(
                                   model.partial_constraints(),
@@ -155,9 +166,14 @@ bool Engine::may_open_node(const SolveOptions& options, SearchStatus& status) co
     return false;
   }
   // The clock is read every 64 nodes: cheap, and a node is short.
+  if (statistics_.nodes % 64 != 0) return true;
   if (options.limits.seconds != std::numeric_limits<double>::infinity() &&
-      statistics_.nodes % 64 == 0 && elapsed_seconds() >= options.limits.seconds) {
+      elapsed_seconds() >= options.limits.seconds) {
     status = SearchStatus::time_limit;
+    return false;
+  }
+  if (options.should_stop && options.should_stop()) {
+    status = SearchStatus::stopped_by_callback;
     return false;
   }
   return true;

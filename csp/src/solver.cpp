@@ -1,6 +1,7 @@
 #include "csp/solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "engine.hpp"
 
@@ -67,10 +68,38 @@ std::string_view to_string(ValueOrder order) {
   return "unknown";
 }
 
-Solver::Solver(Model& model) : engine_(std::make_unique<detail::Engine>(model)) {}
+Solver::Solver(Model& model) : model_(model) {}
 Solver::~Solver() = default;
 
-SolveResult Solver::solve(const SolveOptions& options) { return engine_->solve(options); }
+SolveResult Solver::solve(const SolveOptions& options) {
+  if (!engine_) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    const detail::BuildCheck check = [&] {
+      if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed))
+        throw detail::BuildInterrupted{SearchStatus::cancelled};
+      if (elapsed() >= options.limits.seconds)
+        throw detail::BuildInterrupted{SearchStatus::time_limit};
+    };
+    try {
+      engine_ = std::make_unique<detail::Engine>(model_, check);
+    } catch (const detail::BuildInterrupted& stopped) {
+      SolveResult result;
+      result.status = stopped.status;
+      result.statistics.seconds = elapsed();
+      return result;
+    }
+    // The building counts against the time limit of this first solve.
+    const double build_seconds = elapsed();
+    SolveOptions remaining = options;
+    remaining.limits.seconds = std::max(0.0, options.limits.seconds - build_seconds);
+    SolveResult result = engine_->solve(remaining);
+    result.statistics.seconds += build_seconds;
+    return result;
+  }
+  return engine_->solve(options);
+}
 
 SolveResult find_first(Model& model, SolveOptions options) {
   options.limits.solutions = 1;

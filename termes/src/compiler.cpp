@@ -1,9 +1,12 @@
 #include "termes/compiler.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include "termes/validator.hpp"
 
@@ -48,6 +51,16 @@ std::uint64_t peak_rss_kb() {
   return static_cast<std::uint64_t>(usage.ru_maxrss);  // Linux reports KiB
 }
 
+std::uint64_t current_rss_kb() {
+  std::FILE* statm = std::fopen("/proc/self/statm", "r");
+  if (statm == nullptr) return 0;
+  unsigned long long size_pages = 0, resident_pages = 0;
+  const int read = std::fscanf(statm, "%llu %llu", &size_pages, &resident_pages);
+  std::fclose(statm);
+  if (read != 2) return 0;
+  return resident_pages * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE)) / 1024;
+}
+
 CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
                            const CompileOptions& options) {
   if (const std::string problem = structure_problem(structure); !problem.empty())
@@ -86,7 +99,11 @@ CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
 }
 
 StopCondition::StopCondition(const CompileOptions& options)
-    : options_(options), start_(std::chrono::steady_clock::now()), last_report_(start_) {}
+    : options_(options),
+      start_(std::chrono::steady_clock::now()),
+      last_report_(start_),
+      last_look_(start_),
+      last_memory_look_(start_) {}
 
 bool StopCondition::should_stop(std::uint64_t nodes) {
   if (why_ != Why::none) return true;
@@ -94,7 +111,17 @@ bool StopCondition::should_stop(std::uint64_t nodes) {
     why_ = Why::nodes;
     return true;
   }
-  if ((++calls_ & 1023u) != 0) return false;
+  if (++calls_ < stride_) return false;
+  calls_ = 0;
+  // Adapt the stride so that the clock is read about once a millisecond: a fixed stride is
+  // either too costly for a fast loop or, for a loop of slow steps, overruns the limit by
+  // seconds (1024 of bfd0's linear-time steps on 10^6 locations).
+  const auto now = std::chrono::steady_clock::now();
+  const auto since = now - last_look_;
+  last_look_ = now;
+  using std::chrono::microseconds;
+  if (since > microseconds(2000) && stride_ > 1) stride_ /= 2;
+  else if (since < microseconds(500) && stride_ < 1024) stride_ *= 2;
   return should_stop_now(nodes);
 }
 
@@ -108,7 +135,20 @@ bool StopCondition::should_stop_now(std::uint64_t nodes) {
     why_ = Why::cancelled;
     return true;
   }
-  if (options_.time_limit_seconds > 0 && elapsed_seconds() >= options_.time_limit_seconds) {
+  if (options_.time_limit_seconds == 0 && options_.memory_limit_kb == 0) return false;
+  // Reading /proc costs a system call: at most every 10 ms.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_memory_look_ >= std::chrono::milliseconds(10)) {
+    last_memory_look_ = now;
+    rss_kb_ = current_rss_kb();
+    if (options_.memory_limit_kb != 0 && rss_kb_ >= options_.memory_limit_kb) {
+      why_ = Why::memory;
+      return true;
+    }
+  }
+  if (options_.time_limit_seconds > 0 &&
+      std::chrono::duration<double>(now - start_).count() + release_seconds() >=
+          options_.time_limit_seconds) {
     why_ = Why::time;
     return true;
   }
@@ -119,10 +159,22 @@ std::string StopCondition::reason() const {
   switch (why_) {
     case Why::time: return fmt::format("time limit of {} s reached", options_.time_limit_seconds);
     case Why::nodes: return fmt::format("node limit of {} reached", options_.node_limit);
+    case Why::memory:
+      return fmt::format("memory limit of {} MB reached", options_.memory_limit_kb / 1024);
     case Why::cancelled: return "cancelled";
     case Why::none: break;
   }
   return "no limit reached";
+}
+
+double StopCondition::release_seconds() const {
+  // Freeing 10^6 locations' worth of solver (about a gigabyte of small blocks) takes 0.3-0.5 s.
+  return 0.5 * static_cast<double>(rss_kb_) / (1024.0 * 1024.0);
+}
+
+double StopCondition::remaining_seconds() {
+  rss_kb_ = current_rss_kb();
+  return std::max(0.0, options_.time_limit_seconds - elapsed_seconds() - release_seconds());
 }
 
 double StopCondition::elapsed_seconds() const {

@@ -59,8 +59,9 @@ std::vector<csp::Value> allowed_directions(const Structure& s, Index a, Index b)
 
 }  // namespace
 
-EdgeCspModel::EdgeCspModel(const Structure& structure, AcyclicityCheck acyclicity)
-    : MapCspModel(structure, acyclicity),
+EdgeCspModel::EdgeCspModel(const Structure& structure, AcyclicityCheck acyclicity,
+                           StopCondition* building_limits)
+    : MapCspModel(structure, acyclicity, building_limits),
       east_variable_of_(structure.cell_count(), no_variable),
       south_variable_of_(structure.cell_count(), no_variable) {
   // A location where no combination of its edges can work is refused before the search: the
@@ -71,6 +72,7 @@ EdgeCspModel::EdgeCspModel(const Structure& structure, AcyclicityCheck acyclicit
   model.reserve(2 * structure.location_count(), 2 * structure.location_count());
   bool feasible = true;
   for_each_adjacent_pair(structure, [&](Index a, Index b) {
+    if (!feasible || stop_building()) return;
     std::vector<csp::Value> values = allowed_directions(structure, a, b);
     if (values.empty()) {
       mark_unbuildable(fmt::format(
@@ -87,11 +89,12 @@ EdgeCspModel::EdgeCspModel(const Structure& structure, AcyclicityCheck acyclicit
                                                            : south_variable_of_)[a] = x.index;
     ends_.push_back({a, b});
   });
-  if (!feasible) return;
+  if (!feasible || stop_building()) return;
 
   // Property 2: the edges from opposite sides of a location do not both point into it.
   for (Index v = 0; v < structure.cell_count(); ++v) {
     if (!structure.is_location(v)) continue;
+    if (stop_building()) return;
     for (const auto& [first, second] : {std::pair{Direction::west, Direction::east},
                                        std::pair{Direction::north, Direction::south}}) {
       const auto x = edge_variable(v, first), y = edge_variable(v, second);

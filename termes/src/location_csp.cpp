@@ -5,12 +5,14 @@
 
 namespace termes {
 
-LocationCspModel::LocationCspModel(const Structure& structure, AcyclicityCheck acyclicity)
-    : MapCspModel(structure, acyclicity), variable_of_(structure.cell_count(), ~std::uint32_t{0}) {
+LocationCspModel::LocationCspModel(const Structure& structure, AcyclicityCheck acyclicity,
+                                   StopCondition* building_limits)
+    : MapCspModel(structure, acyclicity, building_limits), variable_of_(structure.cell_count(), ~std::uint32_t{0}) {
   csp::Model& model = csp_model();
   model.reserve(structure.location_count(), 2 * structure.location_count());
   for (Index v = 0; v < structure.cell_count(); ++v) {
     if (!structure.is_location(v)) continue;
+    if (stop_building()) return;
     const LocationNeighbourhood here = neighbourhood(structure, v);
     const std::vector<DirectionMask> choices = locally_valid_choices(here);
     if (choices.empty()) {
@@ -24,6 +26,7 @@ LocationCspModel::LocationCspModel(const Structure& structure, AcyclicityCheck a
   }
   // Neighbours agree on their shared edge: exactly one of them has it as an outgoing edge.
   for_each_adjacent_pair(structure, [&](Index a, Index b) {
+    if (stop_building()) return;
     const unsigned toward_b = static_cast<unsigned>(direction_between(structure, a, b));
     const unsigned toward_a = static_cast<unsigned>(opposite(static_cast<Direction>(toward_b)));
     model.add_binary(

@@ -323,8 +323,18 @@ AcyclicityCheck acyclicity_check_named(std::string_view name) {
                                           name, join_names(acyclicity_check_names)));
 }
 
-MapCspModel::MapCspModel(const Structure& structure, AcyclicityCheck acyclicity)
-    : structure_(structure), acyclicity_(acyclicity), start_distance_(start_distances(structure)) {}
+MapCspModel::MapCspModel(const Structure& structure, AcyclicityCheck acyclicity,
+                         StopCondition* building_limits)
+    : structure_(structure),
+      acyclicity_(acyclicity),
+      start_distance_(start_distances(structure)),
+      building_limits_(building_limits) {}
+
+bool MapCspModel::stop_building() {
+  if (!building_stopped_ && building_limits_ != nullptr)
+    building_stopped_ = building_limits_->should_stop(0);
+  return building_stopped_;
+}
 
 MapCspModel::~MapCspModel() = default;
 
@@ -345,6 +355,7 @@ bool MapCspModel::check_local_validity() {
 }
 
 void MapCspModel::add_shared_constraints() {
+  if (stop_building()) return;
   std::vector<csp::Variable> scope(model_.variable_count());
   for (std::uint32_t k = 0; k < scope.size(); ++k) scope[k] = csp::Variable{k};
   // Start with the locations by distance from the start, so that edges pointing away from the
@@ -518,6 +529,10 @@ CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
   solve.value_order =
       order_named(options.value_ordering, csp_value_ordering_names, value_orders, "value");
   CompileResult result;
+  if (model.building_stopped()) {
+    result.reason = fmt::format("{}: {} while building the model", compiler_label, clock.reason());
+    return result;
+  }
   if (!model.unbuildable_reason().empty()) {
     result.status = CompileStatus::unbuildable;
     result.reason = fmt::format("{}: {}", compiler_label, model.unbuildable_reason());
@@ -534,12 +549,14 @@ CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
   solve.stored_solutions = 1;
   if (options.node_limit != 0) solve.limits.nodes = options.node_limit;
   solve.cancel = options.cancel;
+  // The memory limit (the engine knows time, nodes and cancellation itself).
+  if (options.memory_limit_kb != 0) solve.should_stop = [&clock] { return clock.should_stop_now(0); };
   model.set_progress(options.progress ? &clock : nullptr);
 
   csp::Solver solver(model.csp_model());
   // The time limit covers building the model and the solver too.
   if (options.time_limit_seconds > 0)
-    solve.limits.seconds = std::max(0.0, options.time_limit_seconds - clock.elapsed_seconds());
+    solve.limits.seconds = clock.remaining_seconds();
   const csp::SolveResult outcome = solver.solve(solve);
   model.set_progress(nullptr);
   add_statistics(model, outcome.statistics, result.statistics);
@@ -562,14 +579,19 @@ CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
                                   compiler_label, options.node_limit, effort);
       break;
     case csp::SearchStatus::time_limit:
-      result.reason = fmt::format("{}: time limit of {} s reached before the search ended ({})",
-                                  compiler_label, options.time_limit_seconds, effort);
+      result.reason = fmt::format("{}: time limit of {} s reached {} ({})", compiler_label,
+                                  options.time_limit_seconds,
+                                  outcome.statistics.nodes == 0 ? "while building the solver"
+                                                                : "before the search ended",
+                                  effort);
       break;
     case csp::SearchStatus::cancelled:
       result.reason = fmt::format("{}: cancelled ({})", compiler_label, effort);
       break;
     case csp::SearchStatus::stopped_by_callback:
-      throw std::logic_error("solve_map_csp: the search stopped for no reason it knows");
+      result.reason = fmt::format("{}: {} before the search ended ({})", compiler_label,
+                                  clock.reason(), effort);
+      break;
   }
   return result;
 }

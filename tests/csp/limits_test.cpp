@@ -49,6 +49,18 @@ TEST_CASE("a time limit stops a long search promptly", "[csp][limits]") {
   CHECK(result.statistics.nodes > 0);
 }
 
+TEST_CASE("the first solve's time limit covers building the solver", "[csp][limits]") {
+  csp::Model model = csp_examples::make_queens_model(8);
+  csp::Solver solver(model);
+  csp::SolveOptions none_left;
+  none_left.limits.seconds = 0;
+  const csp::SolveResult unbuilt = solver.solve(none_left);
+  CHECK(unbuilt.status == csp::SearchStatus::time_limit);
+  CHECK(unbuilt.statistics.nodes == 0);
+  // Building was stopped, not done: the next solve builds and finds all 92 solutions.
+  CHECK(solver.solve().statistics.solutions == 92);
+}
+
 TEST_CASE("cancellation stops the search, from another thread or before it starts",
           "[csp][limits]") {
   csp::Model model = csp_examples::make_queens_model(16);

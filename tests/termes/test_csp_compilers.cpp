@@ -421,11 +421,20 @@ TEST_CASE("node and time limits and cancellation give undecided, never a wrong v
     CHECK(by_cancel.status == CompileStatus::undecided);
     CHECK_THAT(by_cancel.reason, Catch::Contains("cancelled"));
 
-    // A time limit shorter than building the model: undecided at once.
+    // A time limit shorter than building the model: undecided at once, saying so.
     CompileOptions instant;
     instant.time_limit_seconds = 1e-9;
-    CHECK(run_compiler(c, generate(Family::flat, {60, 1, 7}).structure, instant).status ==
-          CompileStatus::undecided);
+    const CompileResult unbuilt =
+        run_compiler(c, generate(Family::flat, {60, 1, 7}).structure, instant);
+    CHECK(unbuilt.status == CompileStatus::undecided);
+    CHECK_THAT(unbuilt.reason, Catch::Contains("while building the model"));
+
+    // A memory limit below what the process already holds: undecided, naming the limit.
+    CompileOptions memory;
+    memory.memory_limit_kb = 1024;
+    const CompileResult by_memory = run_compiler(c, pocket, memory);
+    CHECK(by_memory.status == CompileStatus::undecided);
+    CHECK_THAT(by_memory.reason, Catch::Contains("memory limit of 1 MB reached"));
   }
   // Small node limits on small structures: undecided or right, never wrong.
   Random random(7);

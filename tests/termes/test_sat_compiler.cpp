@@ -179,6 +179,12 @@ TEST_CASE("sat stops at its limits with undecided", "[sat]") {
   cancelled.cancel = &cancel;
   cancelled.explanation_seconds = 0;
   CHECK(run_compiler(sat(), s, cancelled).status == CompileStatus::undecided);
+  CompileOptions memory;
+  memory.memory_limit_kb = 1024;  // less than the process holds already
+  memory.explanation_seconds = 0;
+  const CompileResult by_memory = run_compiler(sat(), s, memory);
+  CHECK(by_memory.status == CompileStatus::undecided);
+  CHECK_THAT(by_memory.reason, Catch::Contains("memory limit of 1 MB reached"));
   CompileOptions unlimited;
   unlimited.explanation_seconds = 0;
   const CompileResult decided = run_compiler(sat(), s, unlimited);

@@ -77,6 +77,9 @@ struct SolveOptions {
   /// Checked at every node; set it (from any thread) to stop the search.
   const std::atomic<bool>* cancel = nullptr;
   SolutionCallback on_solution;
+  /// Asked every 64 nodes, when the clock is read (may be empty): true stops the search with
+  /// stopped_by_callback. For stop conditions the engine does not know, e.g. a memory limit.
+  std::function<bool()> should_stop;
   /// How many solutions to keep in SolveResult::solutions (the first ones found).
   std::uint64_t stored_solutions = 0;
 };
@@ -112,7 +115,7 @@ enum class SearchStatus {
   node_limit,          ///< Limits::nodes reached
   time_limit,          ///< Limits::seconds reached
   cancelled,           ///< SolveOptions::cancel was set
-  stopped_by_callback, ///< SolveOptions::on_solution returned false
+  stopped_by_callback, ///< SolveOptions::on_solution returned false or should_stop true
 };
 
 std::string_view to_string(SearchStatus status);
@@ -142,9 +145,13 @@ class Solver {
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
 
+  /// The first call builds the solver's data structures (support tables, watch lists: about a
+  /// second for 10^6 variables) under this call's time limit and cancellation; if they stop it,
+  /// the result is time_limit or cancelled with no node explored.
   SolveResult solve(const SolveOptions& options = {});
 
  private:
+  Model& model_;
   std::unique_ptr<detail::Engine> engine_;
 };
 

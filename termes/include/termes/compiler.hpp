@@ -36,6 +36,9 @@ struct CompileProgress {
 
 struct CompileOptions {
   double time_limit_seconds = 0;  // 0: no limit
+  // Resident memory of the whole process, in KiB, above which a compiler stops with
+  // "undecided: memory limit" (0: no limit). Checked where the compiler looks at the clock.
+  std::uint64_t memory_limit_kb = 0;
   std::uint64_t node_limit = 0;   // 0: no limit (search nodes of search-based compilers)
   std::uint64_t seed = 1;         // for randomised choices (tie-breaks, restarts)
   // Compiler-specific ordering names (see each compiler's documentation); empty: its default.
@@ -108,13 +111,16 @@ CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
 
 // Peak resident set size of this process so far, in KiB (getrusage).
 std::uint64_t peak_rss_kb();
+// Resident set size of this process now, in KiB (/proc/self/statm; 0 where unavailable).
+std::uint64_t current_rss_kb();
 
-// Time limit, node limit and cancellation in one cheap check for compiler loops.
+// Time limit, node limit, memory limit and cancellation in one cheap check for compiler loops.
 class StopCondition {
  public:
   explicit StopCondition(const CompileOptions& options);
-  // True once a limit is hit; `nodes` is the caller's node count. Looks at the clock only every
-  // 1024 calls.
+  // True once a limit is hit; `nodes` is the caller's node count. Looks at the clock about once
+  // a millisecond however long the caller's steps take: every call in a loop of slow steps
+  // (bfd0's connectivity check over the whole grid), every 1024th in a fast search loop.
   bool should_stop(std::uint64_t nodes);
   // The same, looking at the clock and the cancellation flag on every call: for callers that
   // ask rarely (a SAT solver's terminator).
@@ -122,6 +128,9 @@ class StopCondition {
   // Why should_stop returned true, for CompileResult::reason.
   std::string reason() const;
   double elapsed_seconds() const;
+  // With a time limit: the seconds left for work that checks the clock itself (a CSP search),
+  // keeping back the time to release the memory in use (the limit covers that too).
+  double remaining_seconds();
   // Calls options.progress if set and at least 0.2 s have passed since the last report.
   void report(std::string_view phase, std::uint64_t done, std::uint64_t total);
 
@@ -129,8 +138,15 @@ class StopCondition {
   const CompileOptions& options_;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_report_;
+  std::chrono::steady_clock::time_point last_look_;         // at the clock, by should_stop
+  std::chrono::steady_clock::time_point last_memory_look_;  // at /proc, by should_stop_now
   std::uint32_t calls_ = 0;
-  enum class Why { none, time, nodes, cancelled } why_ = Why::none;
+  std::uint32_t stride_ = 1;  // calls of should_stop between looks at the clock
+  std::uint64_t rss_kb_ = 0;  // resident memory at the last look at /proc
+  // Time to free the memory in use (0.5 s per GiB of rss_kb_): a compiler stopped by the time
+  // limit stops this much earlier, so that the limit also covers releasing its data.
+  double release_seconds() const;
+  enum class Why { none, time, nodes, memory, cancelled } why_ = Why::none;
 };
 
 }  // namespace termes

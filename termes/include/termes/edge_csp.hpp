@@ -33,7 +33,8 @@ class EdgeCspModel final : public MapCspModel {
   static constexpr csp::Value backward = 1;  // the reverse
 
   explicit EdgeCspModel(const Structure& structure,
-                        AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check);
+                        AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check,
+                        StopCondition* building_limits = nullptr);
 
   std::size_t edge_count() const { return ends_.size(); }
   // The variable of the edge of `location` in direction d, or nothing if there is no neighbour.

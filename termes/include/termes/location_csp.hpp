@@ -26,7 +26,8 @@ namespace termes {
 class LocationCspModel final : public MapCspModel {
  public:
   explicit LocationCspModel(const Structure& structure,
-                        AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check);
+                            AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check,
+                            StopCondition* building_limits = nullptr);
 
   // The variable of a location.
   csp::Variable location_variable(Index location) const {

@@ -119,8 +119,11 @@ struct DirectedEdge {
 // constraints point back to it. The structure must outlive it.
 class MapCspModel {
  public:
+  // `building_limits`, if given, is asked while the model is built (10^6 locations take about a
+  // second); once it says stop, the rest is skipped and building_stopped() is true.
   explicit MapCspModel(const Structure& structure,
-                       AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check);
+                       AcyclicityCheck acyclicity = AcyclicityCheck::cycle_check,
+                       StopCondition* building_limits = nullptr);
   virtual ~MapCspModel();
   MapCspModel(const MapCspModel&) = delete;
   MapCspModel& operator=(const MapCspModel&) = delete;
@@ -133,6 +136,8 @@ class MapCspModel {
   // Non-empty when building the model already showed that no map exists (a location without a
   // locally valid choice, or two neighbouring exits): why, naming the location(s).
   const std::string& unbuildable_reason() const { return unbuildable_reason_; }
+  // True if the building limits stopped the building: the model is incomplete.
+  bool building_stopped() const { return building_stopped_; }
 
   // The edges whose direction x = v decides: Edge-CSP one, Location-CSP those of the location.
   virtual std::size_t directed_edges(csp::Variable x, csp::Value v,
@@ -158,6 +163,8 @@ class MapCspModel {
   StopCondition* progress() const { return progress_; }
 
  protected:
+  // Asks the building limits (cheap: see StopCondition::should_stop); true once they say stop.
+  bool stop_building();
   // Records that no map exists, with the reason (see unbuildable_reason).
   void mark_unbuildable(std::string reason);
   // Marks the model unbuildable if some location has no locally valid choice; returns whether
@@ -175,6 +182,8 @@ class MapCspModel {
   std::string unbuildable_reason_;
   const DynamicTopologicalOrder* topological_order_ = nullptr;
   StopCondition* progress_ = nullptr;
+  StopCondition* building_limits_ = nullptr;
+  bool building_stopped_ = false;
 };
 
 // Properties 3 and 4 on a complete orientation given by the outgoing directions of every cell:
@@ -208,9 +217,11 @@ class MapCspCompiler final : public Compiler {
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
     StopCondition clock(options);  // started before the model is built: the limit covers it
     const auto chosen = options.parameters.find("acyclicity");
-    Model model(structure, acyclicity_check_named(chosen == options.parameters.end()
-                                                      ? std::string_view{}
-                                                      : std::string_view{chosen->second}));
+    Model model(structure,
+                acyclicity_check_named(chosen == options.parameters.end()
+                                           ? std::string_view{}
+                                           : std::string_view{chosen->second}),
+                &clock);
     return solve_map_csp(model, options, clock, label_);
   }
 
