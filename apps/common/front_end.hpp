@@ -1,11 +1,14 @@
-// What every command-line front end does the same way: parse with CLI11, and turn errors into
-// the exit statuses of CONTRACTS.md section 4 with a message on standard error. Header-only, for
-// the programs in apps/ (libraries never print or exit).
+// What every command-line front end does the same way: parse with CLI11, validate numbers with
+// human messages, and turn errors into the exit statuses of docs/guide.md ("Exit statuses") with
+// a message on standard error. Header-only, for the programs in apps/ (libraries never print or
+// exit).
 #pragma once
 
 #include <cstdio>
 #include <exception>
 #include <functional>
+#include <ios>
+#include <limits>
 #include <iostream>
 #include <map>
 #include <new>
@@ -18,12 +21,46 @@
 
 namespace termes::front_end {
 
-inline constexpr int exit_internal_error = 1;
-inline constexpr int exit_bad_input = 2;
+// The exit statuses every program shares (docs/guide.md, "Exit statuses").
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_negative_answer = 1;  // e.g. validate: the map is not valid
+inline constexpr int exit_bad_input = 2;        // bad input, usage, or a file that cannot be used
+inline constexpr int exit_internal_error = 3;   // a bug: please report it with the input
+inline constexpr int exit_unbuildable = 10;
+inline constexpr int exit_undecided = 11;       // a limit was reached (time, nodes, memory)
+inline constexpr int exit_out_of_memory = 12;   // the machine ran out of memory (no --memory-limit)
+
+// The exit statuses as the last lines of every --help.
+inline constexpr const char* exit_status_help =
+    "Exit statuses (every program): 0 success; 1 a negative answer (validate: invalid map; "
+    "simulate: a run did not complete); 2 bad input, usage or a file that cannot be used; 3 "
+    "internal error (a bug); 10 unbuildable; 11 undecided (a limit was reached, or an incomplete "
+    "compiler found no map); 12 out of memory.";
+
+// --version ("PROGRAM VERSION") and the exit statuses at the end of --help: the same for every
+// program.
+inline void set_common_flags(CLI::App& app, const std::string& program) {
+  app.set_version_flag("--version", program + " " + TERMES_VERSION);
+  app.footer(exit_status_help);
+}
 
 // Parses the command line. Returns nothing to go on, or the exit status: 0 after --help or
-// --version (printed), 2 for a usage error (explained).
+// --version (printed), 2 for a usage error (explained; an unknown subcommand by name).
 inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  if (!app.get_subcommands({}).empty() && argc >= 2 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      found |= sub->check_name(word);
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!found) {
+      std::cerr << app.get_name() << ": unknown subcommand '" << word.substr(0, 40)
+                << "'; expected one of: " << known << "\nRun with --help for more information.\n";
+      return exit_bad_input;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -39,6 +76,48 @@ inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
   return std::nullopt;
 }
 
+// A whole number within [low, high] for a CLI11 option: a human message instead of CLI11's
+// conversion errors, and no silent wrap-around of negative numbers into unsigned ones.
+inline CLI::Validator whole_number(std::uint64_t low, std::uint64_t high) {
+  return CLI::Validator(
+      [low, high](std::string& text) -> std::string {
+        const auto range = [&] {
+          return high == std::numeric_limits<std::uint64_t>::max()
+                     ? "a whole number of at least " + std::to_string(low)
+                     : "a whole number from " + std::to_string(low) + " to " + std::to_string(high);
+        };
+        const std::string shown = text.size() > 24 ? text.substr(0, 24) + "..." : text;
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          return "expected " + range() + ", got '" + shown + "'";
+        if (text.size() > 20) return "expected " + range() + ", got a number with " +
+                                     std::to_string(text.size()) + " digits";
+        const unsigned long long value = std::stoull(text);  // at most 20 digits: may overflow
+        if (text.size() == 20 && text > "18446744073709551615")
+          return "expected " + range() + ", got a number too large";
+        if (value < low || value > high) return "expected " + range() + ", got " + text;
+        return {};
+      },
+      high == std::numeric_limits<std::uint64_t>::max()
+          ? "INT>=" + std::to_string(low)
+          : "INT in [" + std::to_string(low) + " - " + std::to_string(high) + "]");
+}
+
+// A number of seconds (or other non-negative quantity) for a CLI11 option, with a short message.
+inline CLI::Validator non_negative_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string shown = text.size() > 24 ? text.substr(0, 24) + "..." : text;
+        try {
+          std::size_t used = 0;
+          const double value = std::stod(text, &used);
+          if (used == text.size() && value >= 0 && value < 1e15) return {};
+        } catch (const std::exception&) {
+        }
+        return "expected a non-negative number, got '" + shown + "'";
+      },
+      "NUMBER>=0");
+}
+
 // Runs the program's work and maps what escapes it: bad input (std::invalid_argument, or any
 // exception whose what() already says "FILE:LINE:COL: ...", e.g. termes::InputError, which the
 // caller lists in `InputErrors`) exits 2; everything else is an internal error, exit 1.
@@ -51,15 +130,22 @@ int run(const char* program, Work&& work) {
     std::cerr << program << ": " << e.what() << '\n';
     return exit_bad_input;
   } catch (const std::bad_alloc&) {
-    std::cerr << program << ": out of memory\n";
-    return exit_internal_error;
+    std::fflush(stdout);
+    std::cerr << program << ": out of memory (exit status 12); a smaller structure, or a "
+              << "--memory-limit where the command has one, turns this into 'undecided'\n";
+    return exit_out_of_memory;
+  } catch (const std::ios_base::failure& e) {
+    std::fflush(stdout);
+    std::cerr << program << ": " << e.what() << '\n';
+    return exit_bad_input;
   } catch (const std::exception& e) {
     std::fflush(stdout);
     if ((... || (dynamic_cast<const InputErrors*>(&e) != nullptr))) {
       std::cerr << e.what() << '\n';
       return exit_bad_input;
     }
-    std::cerr << program << ": internal error: " << e.what() << '\n';
+    std::cerr << program << ": internal error (a bug; please report it with the input): "
+              << e.what() << '\n';
     return exit_internal_error;
   }
 }

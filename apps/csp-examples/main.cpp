@@ -5,7 +5,7 @@
 //   csp-examples sudoku [FILE] [--bundled NAME] [--all] ...
 //
 // Every subcommand prints `solutions=K nodes=A failures=B seconds=T` as its last line
-// (CONTRACTS.md, section 4). Bad input or usage: a message on standard error and exit status 2.
+// (docs/guide.md). Bad input or usage: a message on standard error and exit status 2.
 
 #include <CLI/CLI.hpp>
 
@@ -37,6 +37,7 @@ struct SearchArguments {
   std::uint64_t node_limit = 0;
   double time_limit = 0.0;
   bool print_solutions = false;
+  bool quiet = false;
 };
 
 // Adds `--name WORD` where WORD is one of the keys of `choices`, stored as the mapped value.
@@ -57,13 +58,16 @@ void add_choice(CLI::App& command, const std::string& name, Enum& target,
 
 void add_search_options(CLI::App& command, SearchArguments& arguments) {
   command.add_flag("--all", arguments.all, "Enumerate all solutions (default: stop at the first)");
+  // The names of `termes compile --variable-ordering`, and the short ones of earlier versions.
   add_choice(command, "--ordering", arguments.ordering,
              {{"input", csp::VariableOrder::input},
+              {"smallest-domain", csp::VariableOrder::smallest_domain},
               {"mrv", csp::VariableOrder::smallest_domain},
+              {"domain-over-degree", csp::VariableOrder::domain_over_degree},
               {"domdeg", csp::VariableOrder::domain_over_degree}},
-             "Variable ordering: input (lowest index), mrv (smallest domain, lowest index on "
-             "ties), domdeg (domain/degree, lowest index on ties)",
-             "mrv");
+             "Variable ordering: input (lowest index), smallest-domain or mrv (lowest index on "
+             "ties), domain-over-degree or domdeg (domain/degree, lowest index on ties)",
+             "smallest-domain");
   add_choice(command, "--propagation", arguments.propagation,
              {{"fc", csp::Propagation::forward_checking},
               {"mac", csp::Propagation::arc_consistency}},
@@ -72,17 +76,24 @@ void add_search_options(CLI::App& command, SearchArguments& arguments) {
              {{"binary", csp::Branching::binary}, {"dway", csp::Branching::d_way}},
              "binary (x=v | x!=v, as Gecode) or dway (one child per value)", "binary");
   add_choice(command, "--values", arguments.values,
-             {{"asc", csp::ValueOrder::ascending},
+             {{"ascending", csp::ValueOrder::ascending},
+              {"asc", csp::ValueOrder::ascending},
+              {"descending", csp::ValueOrder::descending},
               {"desc", csp::ValueOrder::descending},
+              {"least-constraining", csp::ValueOrder::least_constraining},
               {"lcv", csp::ValueOrder::least_constraining}},
-             "Value ordering: asc, desc, lcv (least constraining, smaller value on ties)", "asc");
+             "Value ordering (as termes compile --value-ordering): ascending (asc), descending "
+             "(desc), least-constraining (lcv; smaller value on ties)",
+             "ascending");
   command.add_flag("--root-ac", arguments.root_arc_consistency,
                    "Run AC-3 once at the root (implied by --propagation mac)");
   command.add_option("--node-limit", arguments.node_limit, "Stop after this many nodes (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(termes::front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()));
   command
       .add_option("--time-limit", arguments.time_limit, "Stop after this many seconds (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(termes::front_end::non_negative_number());
+  command.add_flag("--quiet", arguments.quiet,
+                   "Only the last line (solutions=... nodes=...), no solution and no statistics");
   command.add_flag("--print", arguments.print_solutions,
                    "Print every solution found (with --all, possibly many lines)");
 }
@@ -107,13 +118,15 @@ csp::SolveOptions to_solve_options(const SearchArguments& arguments) {
 }
 
 // Solves `model`, printing each solution with `print` when asked, then the summary lines.
+// Returns the exit status: 0 a solution was found (or, with --all, the search ended), 1 no
+// solution exists, 11 a limit stopped the search first.
 template <class PrintSolution>
-void solve_and_report(csp::Model& model, const SearchArguments& arguments,
-                      PrintSolution print) {
+int solve_and_report(csp::Model& model, const SearchArguments& arguments,
+                     PrintSolution print) {
   csp::SolveOptions options = to_solve_options(arguments);
   bool printed_one = false;
   options.on_solution = [&](const csp::DomainView& solution) {
-    if (arguments.print_solutions || !printed_one) {
+    if (!arguments.quiet && (arguments.print_solutions || !printed_one)) {
       print(solution);
       printed_one = true;
     }
@@ -122,6 +135,7 @@ void solve_and_report(csp::Model& model, const SearchArguments& arguments,
   csp::Solver solver(model);
   const csp::SolveResult result = solver.solve(options);
   const csp::Statistics& s = result.statistics;
+  if (!arguments.quiet) {
   fmt::print("search: propagation={} ordering={} branching={} values={} status={}\n",
              csp::to_string(options.propagation), csp::to_string(options.variable_order),
              csp::to_string(options.branching), csp::to_string(options.value_order),
@@ -129,8 +143,19 @@ void solve_and_report(csp::Model& model, const SearchArguments& arguments,
   fmt::print("statistics: backtracks={} revisions={} constraint_checks={} propagator_runs={} "
              "max_depth={}\n",
              s.backtracks, s.revisions, s.constraint_checks, s.propagator_runs, s.max_depth);
+  }
   fmt::print("solutions={} nodes={} failures={} seconds={:.6f}\n", s.solutions, s.nodes,
              s.failures, s.seconds);
+  switch (result.status) {
+    case csp::SearchStatus::solution_limit:
+    case csp::SearchStatus::stopped_by_callback: return termes::front_end::exit_ok;
+    case csp::SearchStatus::exhausted:
+      return s.solutions > 0 ? termes::front_end::exit_ok : termes::front_end::exit_negative_answer;
+    case csp::SearchStatus::node_limit:
+    case csp::SearchStatus::time_limit:
+    case csp::SearchStatus::cancelled: return termes::front_end::exit_undecided;
+  }
+  return termes::front_end::exit_internal_error;
 }
 
 std::string read_input(const std::string& path) {
@@ -148,11 +173,11 @@ std::string read_input(const std::string& path) {
   return text.str();
 }
 
-void run_nqueens(int n, const SearchArguments& arguments) {
+int run_nqueens(int n, const SearchArguments& arguments) {
   csp::Model model = csp_examples::make_queens_model(n);
-  fmt::print("nqueens: n={} variables={} binary_constraints={}\n", n, model.variable_count(),
+  if (!arguments.quiet) fmt::print("nqueens: n={} variables={} binary_constraints={}\n", n, model.variable_count(),
              model.binary_constraints().size());
-  solve_and_report(model, arguments, [n](const csp::DomainView& solution) {
+  return solve_and_report(model, arguments, [n](const csp::DomainView& solution) {
     std::string line = "solution: columns";
     for (std::uint32_t row = 0; row < static_cast<std::uint32_t>(n); ++row) {
       line += " " + std::to_string(solution.value(csp::Variable{row}));
@@ -161,7 +186,7 @@ void run_nqueens(int n, const SearchArguments& arguments) {
   });
 }
 
-void run_colouring(const std::string& graph_name, int colours, const SearchArguments& arguments) {
+int run_colouring(const std::string& graph_name, int colours, const SearchArguments& arguments) {
   csp_examples::Graph graph;
   if (graph_name == "australia") {
     graph = csp_examples::australia_graph();
@@ -171,9 +196,9 @@ void run_colouring(const std::string& graph_name, int colours, const SearchArgum
     graph = csp_examples::parse_dimacs_graph(read_input(graph_name), graph_name);
   }
   csp::Model model = csp_examples::make_colouring_model(graph, colours);
-  fmt::print("colouring: graph={} vertices={} edges={} colours={}\n", graph.name,
+  if (!arguments.quiet) fmt::print("colouring: graph={} vertices={} edges={} colours={}\n", graph.name,
              graph.vertex_names.size(), graph.edges.size(), colours);
-  solve_and_report(model, arguments, [&](const csp::DomainView& solution) {
+  return solve_and_report(model, arguments, [&](const csp::DomainView& solution) {
     std::string line = "solution:";
     for (std::uint32_t v = 0; v < graph.vertex_names.size(); ++v) {
       line += " " + graph.vertex_names[v] + "=" + std::to_string(solution.value(csp::Variable{v}));
@@ -182,7 +207,7 @@ void run_colouring(const std::string& graph_name, int colours, const SearchArgum
   });
 }
 
-void run_sudoku(const std::string& file, const std::string& bundled,
+int run_sudoku(const std::string& file, const std::string& bundled,
                 const SearchArguments& arguments) {
   std::string text;
   std::string source = file;
@@ -206,9 +231,9 @@ void run_sudoku(const std::string& file, const std::string& bundled,
   }
   const csp_examples::SudokuGrid grid = csp_examples::parse_sudoku(text, source);
   csp::Model model = csp_examples::make_sudoku_model(grid);
-  fmt::print("sudoku: puzzle={} givens={}\n", source,
+  if (!arguments.quiet) fmt::print("sudoku: puzzle={} givens={}\n", source,
              81 - std::count(grid.begin(), grid.end(), 0));
-  solve_and_report(model, arguments, [](const csp::DomainView& solution) {
+  return solve_and_report(model, arguments, [](const csp::DomainView& solution) {
     fmt::print("solution:\n");
     for (std::uint32_t row = 0; row < 9; ++row) {
       std::string line;
@@ -224,6 +249,7 @@ void run_sudoku(const std::string& file, const std::string& bundled,
 
 int main(int argc, char** argv) {
   CLI::App app{"Example models solved by the TERMES generic CSP engine (csp/)", "csp-examples"};
+  termes::front_end::set_common_flags(app, "csp-examples");
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
 
@@ -259,13 +285,9 @@ int main(int argc, char** argv) {
 
   if (const auto status = termes::front_end::parse(app, argc, argv)) return *status;
   return termes::front_end::run("csp-examples", [&] {
-    if (nqueens->parsed()) {
-      run_nqueens(queens, queens_arguments);
-    } else if (colouring->parsed()) {
-      run_colouring(graph, colours, colouring_arguments);
-    } else if (sudoku->parsed()) {
-      run_sudoku(sudoku_file, bundled, sudoku_arguments);
-    }
-    return 0;
+    if (nqueens->parsed()) return run_nqueens(queens, queens_arguments);
+    if (colouring->parsed()) return run_colouring(graph, colours, colouring_arguments);
+    if (sudoku->parsed()) return run_sudoku(sudoku_file, bundled, sudoku_arguments);
+    return termes::front_end::exit_bad_input;
   });
 }

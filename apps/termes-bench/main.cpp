@@ -1,7 +1,7 @@
 // `termes-bench --compiler NAME [--family F] [--sizes LIST] [--runs K] [--time-limit S]
 //               [--csv FILE]` and `termes-bench --experiment fig4 [--quick] [--shard i/n]`:
 // scaling measurements of the compilers (Sec. 7, Fig. 4), one isolated process per run, one CSV
-// row per run, then a summary per size and the log-log slope (CONTRACTS.md section 4,
+// row per run, then a summary per size and the log-log slope (docs/bench.md,
 // docs/bench.md).
 #include <cstdio>
 #include <exception>
@@ -398,7 +398,9 @@ int run(const BenchOptions& options, const CLI::App& app) {
 
 int main(int argc, char** argv) {
   using namespace termes::bench_cli;
-  CLI::App app{"termes-bench: scaling measurements of the TERMES compilers (Fig. 4)"};
+  CLI::App app{"termes-bench: scaling measurements of the TERMES compilers (Fig. 4)",
+               "termes-bench"};
+  termes::front_end::set_common_flags(app, "termes-bench");
   BenchOptions options;
   add_options(app, options);
   if (const auto status = termes::front_end::parse(app, argc, argv)) return *status;

@@ -25,6 +25,7 @@ struct CompileCommandOptions {
   std::string output;
   std::string format = "json";
   double time_limit = 0;
+  std::uint64_t memory_limit_mb = 0;
   std::uint64_t node_limit = 0;
   std::uint64_t seed = 1;
   std::string variable_ordering;
@@ -33,6 +34,7 @@ struct CompileCommandOptions {
   double explain_seconds = 10;
   bool quiet = false;
   bool statistics = false;
+  StructureInputOptions input;
 };
 
 std::string compiler_list() {
@@ -72,11 +74,22 @@ Command add_compile_command(CLI::App& parent) {
       ->check(CLI::IsMember({"json", "ascii", "svg"}))
       ->capture_default_str();
   app->add_option("--time-limit", options->time_limit, "seconds; 0 means no limit")
-      ->check(CLI::NonNegativeNumber)
+      ->check(front_end::non_negative_number())
       ->capture_default_str();
-  app->add_option("--node-limit", options->node_limit, "search nodes; 0 means no limit")
+  app->add_option("--memory-limit", options->memory_limit_mb,
+                  "megabytes of memory for the whole process; past it the compiler stops with "
+                  "'undecided: memory limit' (exit 11); 0 means no limit")
+      ->check(front_end::whole_number(0, 1u << 30))
       ->capture_default_str();
-  app->add_option("--seed", options->seed, "seed for randomised choices")->capture_default_str();
+  app->add_option("--node-limit", options->node_limit,
+                  "search nodes of the search-based compilers; 0 means no limit")
+      ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
+  app->add_option("--seed", options->seed,
+                  "seed for the randomised choices of the compilers that make some (today: "
+                  "none of the registered ones; kept for reproducible experiments)")
+      ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
   app->add_option("--variable-ordering", options->variable_ordering,
                   "variable ordering of edge-csp and location-csp: " +
                       join_names(csp_variable_ordering_names) +
@@ -90,18 +103,34 @@ Command add_compile_command(CLI::App& parent) {
   app->add_option("--explain-seconds", options->explain_seconds,
                   "sat and exact: seconds for shrinking the reason of 'unbuildable' to a small "
                   "set of conflicting locations; 0: no shrinking")
-      ->check(CLI::NonNegativeNumber)
+      ->check(front_end::non_negative_number())
       ->capture_default_str();
   app->add_flag("--quiet", options->quiet, "no summary line and no progress display");
+  add_structure_input_options(*app, options->input);
   app->add_flag("--statistics", options->statistics,
                 "also print the compiler's counters on standard error, one 'name: value' per line");
   return {app, [options] {
-            const Structure structure = read_structure_file(options->structure_path);
+            check_output_path(options->output);
+            options->input.quiet = options->quiet;
+            const Structure structure = read_structure(options->structure_path, options->input);
             if (const std::string problem = structure_problem(structure); !problem.empty())
               throw InputError(options->structure_path, 1, 1, problem);
             const Compiler& compiler = *builtin_compilers().find(options->compiler);
+            if (compiler.name() != "edge-csp" && compiler.name() != "location-csp" &&
+                (!options->variable_ordering.empty() || !options->value_ordering.empty()))
+              throw std::invalid_argument(
+                  "--variable-ordering and --value-ordering choose the search order of edge-csp "
+                  "and location-csp; " + compiler.name() + " has no such orderings");
             CompileOptions compile;
             compile.time_limit_seconds = options->time_limit;
+            compile.memory_limit_kb = options->memory_limit_mb * 1024;
+            limit_address_space(options->memory_limit_mb);
+            if (!options->quiet && stderr_is_terminal() && options->time_limit == 0 &&
+                compiler.is_complete())
+              std::cerr << fmt::format(
+                  "{}: no time limit; on hard structures this can take a long time (--time-limit "
+                  "SECONDS bounds it, Ctrl-C stops it)\n",
+                  compiler.name());
             compile.node_limit = options->node_limit;
             compile.seed = options->seed;
             compile.variable_ordering = options->variable_ordering;
@@ -117,7 +146,16 @@ Command add_compile_command(CLI::App& parent) {
                              p.total ? std::to_string(p.total).c_str() : "", p.seconds);
                 std::fflush(stderr);
               };
-            const CompileResult result = run_compiler(compiler, structure, compile);
+            CompileResult result;
+            try {
+              result = run_compiler(compiler, structure, compile);
+            } catch (const std::bad_alloc&) {
+              if (options->memory_limit_mb == 0) throw;
+              result.status = CompileStatus::undecided;
+              result.reason = fmt::format(
+                  "memory limit of {} MB reached (an allocation was refused)",
+                  options->memory_limit_mb);
+            }
             if (show_progress) std::fprintf(stderr, "\r\033[K");
 
             RenderOptions render;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "front_end.hpp"
 #include "termes/generators.hpp"
 #include "termes/map_json.hpp"
 #include "termes/structure_format.hpp"
@@ -31,9 +32,14 @@ Command add_generate_command(CLI::App& parent) {
   std::vector<std::string> names;
   for (const Family f : all_families) names.emplace_back(to_string(f));
   app->add_option("FAMILY", options->family, "family")->required()->check(CLI::IsMember(names));
-  app->add_option("--size", options->size, "side n of the n x n grid")->required();
-  app->add_option("--seed", options->seed, "seed of the random families")->capture_default_str();
+  app->add_option("--size", options->size, "side n of the n x n grid")
+      ->required()
+      ->check(front_end::whole_number(1, 65535));
+  app->add_option("--seed", options->seed, "seed of the random families")
+      ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
   app->add_option("--max-height", options->max_height, "highest height of the random families")
+      ->check(front_end::whole_number(1, max_height))
       ->capture_default_str();
   app->add_option("--holes", options->holes,
                   "terrain: fraction of locations made holes or moved to make cliffs (0..0.5)")

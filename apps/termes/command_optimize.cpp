@@ -1,5 +1,5 @@
 // `termes optimize STRUCTURE MAP.json [--output FILE]`: the map with transition probabilities
-// optimised as in Sec. 8 (CONTRACTS.md section 4). Exit 0 written; 2 bad input (including a map
+// optimised as in Sec. 8 (docs/guide.md). Exit 0 written; 2 bad input (including a map
 // that is not valid).
 #include <algorithm>
 #include <cstdio>
@@ -63,9 +63,10 @@ Command add_optimize_command(CLI::App& parent) {
                 "equalise visits per brick needed instead of visits");
   app->add_option("--max-iterations", options->max_iterations,
                   "objective evaluations (slsqp) or gradient steps; 0: the default")
+      ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app->add_option("--time-limit", options->time_limit, "seconds; 0 means no limit")
-      ->check(CLI::NonNegativeNumber)
+      ->check(front_end::non_negative_number())
       ->capture_default_str();
   app->add_option("--heatmap-before", options->heatmap_before,
                   "write an SVG heatmap of the visiting probabilities with uniform probabilities");

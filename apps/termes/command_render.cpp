@@ -3,6 +3,7 @@
 
 #include "bfd/registry.hpp"
 #include "command.hpp"
+#include "front_end.hpp"
 #include "termes/map_json.hpp"
 #include "termes/render.hpp"
 #include "termes/structure_format.hpp"
@@ -17,6 +18,10 @@ struct RenderCommandOptions {
   std::string compiler;
   std::string format = "ascii";
   std::string output;
+  double time_limit = 0;
+  std::uint64_t memory_limit_mb = 0;
+  bool quiet = false;
+  StructureInputOptions input;
 };
 }  // namespace
 
@@ -36,8 +41,26 @@ Command add_render_command(CLI::App& parent) {
       ->check(CLI::IsMember({"ascii", "svg"}))
       ->capture_default_str();
   app->add_option("--output", options->output, "write here instead of standard output");
+  app->add_option("--time-limit", options->time_limit,
+                  "with --compiler: seconds for the compiler; 0 means no limit")
+      ->check(front_end::non_negative_number())
+      ->capture_default_str();
+  app->add_option("--memory-limit", options->memory_limit_mb,
+                  "with --compiler: megabytes for the whole process; 0 means no limit")
+      ->check(front_end::whole_number(0, 1u << 30))
+      ->capture_default_str();
+  app->add_flag("--quiet", options->quiet, "no status lines on standard error");
+  add_structure_input_options(*app, options->input);
+  app->footer(
+      "Exit status: 0 drawn (and, with a map, the map is valid; with --compiler, a map was "
+      "found); 1 drawn, but the map is not valid; 10 drawn, and the compiler proved the "
+      "structure unbuildable; 11 drawn, and the compiler was undecided; 2 bad input.");
   return {app, [options] {
-            const Structure structure = read_structure_file(options->structure_path);
+            check_output_path(options->output);
+            options->input.quiet = options->quiet;
+            if (options->compiler.empty() && (options->time_limit > 0 || options->memory_limit_mb > 0))
+              throw std::invalid_argument("--time-limit and --memory-limit apply to --compiler");
+            const Structure structure = read_structure(options->structure_path, options->input);
             std::optional<MapFile> map_file;
             RenderOptions render;
             if (!options->map_path.empty()) {
@@ -47,20 +70,32 @@ Command add_render_command(CLI::App& parent) {
             }
             std::optional<CompileResult> compiled;
             if (!options->compiler.empty()) {
-              compiled = run_compiler(*builtin_compilers().find(options->compiler), structure);
+              CompileOptions compile;
+              compile.time_limit_seconds = options->time_limit;
+              compile.memory_limit_kb = options->memory_limit_mb * 1024;
+              limit_address_space(options->memory_limit_mb);
+              compiled = run_compiler(*builtin_compilers().find(options->compiler), structure,
+                                      compile);
               if (compiled->map) render.map = &*compiled->map;
               render.highlighted = compiled->highlighted;
-              std::cerr << options->compiler << ": " << to_string(compiled->status) << '\n';
-              if (!compiled->reason.empty()) std::cerr << compiled->reason << '\n';
+              if (!options->quiet) {
+                std::cerr << options->compiler << ": " << to_string(compiled->status) << '\n';
+                if (!compiled->reason.empty()) std::cerr << compiled->reason << '\n';
+              }
             }
             write_output(options->output, options->format == "svg"
                                               ? render_svg(structure, render)
                                               : render_ascii(structure, render));
             if (render.map) {
               const ValidationReport report = validate_map(structure, *render.map);
-              std::cerr << "validation: " << report.summary() << '\n';
-              for (const std::string& line : report.lines(5)) std::cerr << "  " << line << '\n';
+              if (!options->quiet) {
+                std::cerr << "validation: " << report.summary() << '\n';
+                for (const std::string& line : report.lines(5)) std::cerr << "  " << line << '\n';
+              }
+              if (!report.valid()) return exit_invalid_map;
             }
+            if (compiled && compiled->status == CompileStatus::unbuildable) return exit_unbuildable;
+            if (compiled && compiled->status == CompileStatus::undecided) return exit_undecided;
             return exit_ok;
           }};
 }

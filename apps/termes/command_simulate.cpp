@@ -1,6 +1,6 @@
 // `termes simulate STRUCTURE MAP.json [--robots N] [--runs K] [--seed S]`: builds the structure
 // with simulated robots (Sec. 8) and prints per run the steps to completion, then their
-// mean/min/max (CONTRACTS.md section 4). Exit 0 every run completed; 1 some run deadlocked or
+// mean/min/max (docs/guide.md). Exit 0 every run completed; 1 some run deadlocked or
 // reached the step limit; 2 bad input.
 #include <algorithm>
 #include <chrono>
@@ -50,14 +50,17 @@ Command add_simulate_command(CLI::App& parent) {
                   "map file (termes-map/1 JSON); its probabilities are used if it has them")
       ->required();
   app->add_option("--robots", options->robots, "number of robots")
-      ->check(CLI::Range(1u, 1'000'000u))
+      ->check(front_end::whole_number(1, 1'000'000))
       ->capture_default_str();
   app->add_option("--runs", options->runs, "number of runs")
-      ->check(CLI::Range(1u, 1'000'000u))
+      ->check(front_end::whole_number(1, 1'000'000))
       ->capture_default_str();
-  app->add_option("--seed", options->seed, "seed of the first run")->capture_default_str();
+  app->add_option("--seed", options->seed, "seed of the first run")
+      ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
   app->add_option("--max-steps", options->max_steps,
                   "give a run up after this many steps; 0: never")
+      ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app->add_flag("--uniform", options->uniform,
                 "ignore the map's probabilities: every traversable child equally likely");

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "command.hpp"
 #include "termes/input_error.hpp"
 #include "termes/map_json.hpp"
 #include "termes/structure.hpp"
@@ -18,8 +19,9 @@ struct StructureAndMap {
 
 // Throws InputError (FILE:LINE:COL) for anything malformed.
 inline StructureAndMap read_structure_and_map(const std::string& structure_path,
-                                              const std::string& map_path) {
-  StructureAndMap input{read_structure_file(structure_path), {}};
+                                              const std::string& map_path,
+                                              const StructureInputOptions& options = {}) {
+  StructureAndMap input{read_structure(structure_path, options), {}};
   if (const std::string problem = structure_problem(input.structure); !problem.empty())
     throw InputError(structure_path, 1, 1, problem);
   input.map_file = read_map_file(map_path);

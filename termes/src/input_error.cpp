@@ -2,6 +2,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -43,11 +46,26 @@ std::string read_text_file(const std::string& path) {
     buffer << std::cin.rdbuf();
     return std::move(buffer).str();
   }
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw InputError(path, 0, 0, "is a directory; expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, fmt::format("cannot open file: {}", std::strerror(errno)));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(path, 0, 0, "cannot read file");
   return text;
+}
+
+std::string printable_excerpt(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  const std::size_t shown = std::min(text.size(), max_chars);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte < 0x20 || byte >= 0x7f) out += fmt::format("\\x{:02x}", byte);
+    else out += static_cast<char>(byte);
+  }
+  if (shown < text.size()) out += fmt::format("... ({} bytes)", text.size());
+  return out;
 }
 
 }  // namespace termes

@@ -24,7 +24,9 @@ struct Token {
 
 class StructureParser {
  public:
-  StructureParser(std::string_view text, const std::string& file) : text_(text), file_(file) {
+  StructureParser(std::string_view text, const std::string& file,
+                  const StructureReadOptions& options)
+      : text_(text), file_(file), options_(options) {
     // Some editors start UTF-8 files with a byte order mark; it is not part of the grid, and
     // editors do not show it, so columns are counted after it.
     constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
@@ -73,11 +75,18 @@ class StructureParser {
     }
     const std::size_t row_length = heights_.size() - row_begin;
     row_begins_.push_back(row_begin);
+    row_lines_.push_back(line_number);
     cols_ = std::max(cols_, row_length);
-    if (static_cast<std::uint64_t>(row_begins_.size()) * cols_ > max_cells)
+    const std::uint64_t cells = static_cast<std::uint64_t>(row_begins_.size()) * cols_;
+    if (cells > max_cells)
       fail(line_number, 1,
            fmt::format("the grid would have {} rows x {} columns; at most {} cells are supported",
                        row_begins_.size(), cols_, max_cells));
+    if (cells > options_.max_cells)
+      fail(line_number, 1,
+           fmt::format("the grid would have {} rows x {} columns = {} cells, more than the limit "
+                       "of {} (--max-locations raises it)",
+                       row_begins_.size(), cols_, cells, options_.max_cells));
   }
 
   Token parse_token(std::string_view token, std::size_t line, std::size_t column) const {
@@ -85,7 +94,7 @@ class StructureParser {
       fail(line, column,
            fmt::format("expected a height (an integer from 1 to {}) optionally followed by S "
                        "(start) or E (exit), or '.' or '0' for no location; found '{}'",
-                       max_height, token));
+                       max_height, printable_excerpt(token)));
     };
     if (token == ".") return {};
     std::size_t digits = 0;
@@ -103,12 +112,13 @@ class StructureParser {
       value = value * 10 + static_cast<std::uint64_t>(token[i] - '0');
       if (value > max_height)
         fail(line, column,
-             fmt::format("height {} is too large; heights go up to {}", token.substr(0, digits),
-                         max_height));
+             fmt::format("height {} is too large; heights go up to {}",
+                         printable_excerpt(token.substr(0, digits)), max_height));
     }
     if (value == 0 && result.role != Role::none)
       fail(line, column,
-           fmt::format("'{}': a {} must be a location with a height of at least 1", token,
+           fmt::format("'{}': a {} must be a location with a height of at least 1",
+                       printable_excerpt(token),
                        result.role == Role::start ? "start" : "exit"));
     result.height = static_cast<Height>(value);
     return result;
@@ -142,12 +152,20 @@ class StructureParser {
     if (row_begins_.empty() || cols_ == 0) fail(end_line, 1, "expected at least one grid row");
     Structure structure(static_cast<std::uint32_t>(row_begins_.size()),
                         static_cast<std::uint32_t>(cols_));
+    std::size_t short_rows = 0;
     for (std::size_t r = 0; r < row_begins_.size(); ++r) {
       const std::size_t begin = row_begins_[r];
       const std::size_t end = r + 1 < row_begins_.size() ? row_begins_[r + 1] : heights_.size();
+      if (end - begin < cols_ && options_.warnings != nullptr && ++short_rows <= 10)
+        options_.warnings->push_back(fmt::format(
+            "{}:{}: row {} has {} of {} columns; padded with holes", file_, row_lines_[r], r + 1,
+            end - begin, cols_));
       for (std::size_t k = begin; k < end; ++k)
         structure.set_height(static_cast<Index>(r * cols_ + (k - begin)), heights_[k]);
     }
+    if (short_rows > 10 && options_.warnings != nullptr)
+      options_.warnings->push_back(
+          fmt::format("{}: {} more short rows padded with holes", file_, short_rows - 10));
     if (!start_)
       fail(end_line, 1, "expected a start: mark exactly one location with S, e.g. '1S'");
     if (exits_.empty())
@@ -160,7 +178,9 @@ class StructureParser {
   std::string_view text_;
   const std::string& file_;
   std::vector<Height> heights_;          // all tokens, row after row
+  const StructureReadOptions& options_;
   std::vector<std::size_t> row_begins_;  // where each row starts in heights_
+  std::vector<std::size_t> row_lines_;   // the line of each row
   std::size_t cols_ = 0;
   std::optional<std::size_t> start_;
   std::size_t start_line_ = 0, start_column_ = 0;
@@ -170,12 +190,14 @@ class StructureParser {
 
 }  // namespace
 
-Structure parse_structure(std::string_view text, const std::string& file_name) {
-  return StructureParser(text, file_name).parse();
+Structure parse_structure(std::string_view text, const std::string& file_name,
+                          const StructureReadOptions& options) {
+  return StructureParser(text, file_name, options).parse();
 }
 
-Structure read_structure_file(const std::string& path) {
-  return parse_structure(read_text_file(path), path == "-" ? std::string("<stdin>") : path);
+Structure read_structure_file(const std::string& path, const StructureReadOptions& options) {
+  return parse_structure(read_text_file(path), path == "-" ? std::string("<stdin>") : path,
+                         options);
 }
 
 std::string format_structure(const Structure& s) {

@@ -1,5 +1,5 @@
 // `termes compile --compiler edge-csp | location-csp` as a user runs it: the exit statuses of
-// CONTRACTS.md section 4 (0 map, 10 unbuildable, 11 undecided, 2 bad usage) and the messages.
+// docs/guide.md (0 map, 10 unbuildable, 11 undecided, 2 bad usage) and the messages.
 #include <catch2/catch.hpp>
 
 #include <fstream>

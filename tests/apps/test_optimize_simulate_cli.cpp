@@ -1,4 +1,4 @@
-// `termes optimize` and `termes simulate` as users run them (CONTRACTS.md section 4).
+// `termes optimize` and `termes simulate` as users run them (docs/guide.md).
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>

@@ -118,12 +118,69 @@ TEST_CASE("termes render: ASCII and SVG, with a validation line for a map", "[cl
 
 TEST_CASE("termes render --compiler draws where breadth-first disassembly got stuck", "[cli]") {
   const auto run = run_program(termes_cli + " render " + examples + "developers.txt --compiler bfd-planar");
-  CHECK(run.status == 0);
+  CHECK(run.status == 11);  // drawn, and the compiler was undecided
   CHECK_THAT(run.out, Catch::Contains("*"));
   CHECK_THAT(run.err, Catch::Contains("bfd-planar: undecided"));
   const auto exact = run_program(termes_cli + " render " + examples + "developers.txt --compiler exact");
   CHECK(exact.status == 0);
   CHECK_THAT(exact.err, Catch::Contains("validation: valid map"));
+}
+
+TEST_CASE("hostile input: numbers, directories, long tokens, huge grids, missing folders",
+          "[cli][robustness]") {
+  const std::string developers = examples + "developers.txt";
+  // Negative and overlong numbers are refused by name, not wrapped to 2^64 - 1.
+  const auto negative = run_program(termes_cli + " generate flat --size 5 --seed -1");
+  CHECK(negative.status == 2);
+  CHECK_THAT(negative.err, Catch::Contains("--seed: expected a whole number"));
+  const auto huge = run_program(termes_cli + " compile " + developers +
+                                " --node-limit 99999999999999999999999999999999");
+  CHECK(huge.status == 2);
+  CHECK_THAT(huge.err, Catch::Contains("a number with 32 digits"));
+  // A directory as input is bad input (exit 2, "FILE: what"), not an internal error.
+  const auto directory = run_program(termes_cli + " compile /tmp");
+  CHECK(directory.status == 2);
+  CHECK_THAT(directory.err, Catch::Contains("/tmp: is a directory"));
+  // An unknown subcommand is named.
+  const auto unknown = run_program(termes_cli + " frobnicate");
+  CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("unknown subcommand 'frobnicate'"));
+  // A long token with escape bytes is cut and escaped.
+  const std::string dir = temporary_directory();
+  write_file(dir + "/escape.txt", "1S 1E\n1x" + std::string(200, '\x1b') + "\n");
+  const auto escaped = run_program(termes_cli + " compile " + dir + "/escape.txt");
+  CHECK(escaped.status == 2);
+  CHECK_THAT(escaped.err, Catch::Contains("\\x1b"));
+  CHECK_THAT(escaped.err, Catch::Contains("(202 bytes)"));
+  CHECK(escaped.err.find('\x1b') == std::string::npos);
+  CHECK(escaped.err.size() < 600);
+  // A grid past --max-locations is refused with its size; short rows are padded with a warning.
+  std::string wide_row;
+  for (int k = 0; k < 3000; ++k) wide_row += "1 ";
+  write_file(dir + "/wide.txt", "1S 1E\n" + wide_row + "\n");
+  const auto wide = run_program(termes_cli + " compile " + dir + "/wide.txt --max-locations 5000");
+  CHECK(wide.status == 2);
+  CHECK_THAT(wide.err, Catch::Contains("2 rows x 3000 columns = 6000 cells"));
+  const auto padded = run_program(termes_cli + " compile " + dir + "/wide.txt --quiet");
+  CHECK_THAT(padded.err, !Catch::Contains("padded"));
+  const auto warned = run_program(termes_cli + " compile " + dir + "/wide.txt --time-limit 5");
+  CHECK_THAT(warned.err, Catch::Contains("row 1 has 2 of 3000 columns; padded with holes"));
+  // The output folder is checked before the work starts.
+  const auto missing = run_program(termes_cli + " compile " + developers +
+                                   " --output /nonexistent-folder/map.json");
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.err, Catch::Contains("the folder '/nonexistent-folder' does not exist"));
+  // An option the chosen compiler ignores is an error.
+  const auto ignored = run_program(termes_cli + " compile " + developers +
+                                   " --compiler exact --variable-ordering input");
+  CHECK(ignored.status == 2);
+  CHECK_THAT(ignored.err, Catch::Contains("exact has no such orderings"));
+  // render takes the compiler's limits; --version everywhere.
+  CHECK(run_program(termes_cli + " render " + developers + " --compiler exact --time-limit 5")
+            .status == 0);
+  CHECK_THAT(run_program(termes_cli + " --version").out, Catch::Contains("termes 0."));
+  CHECK(run_program(termes_cli + " validate " + developers + " " + examples + "developers.txt --quiet")
+            .status == 2);
 }
 
 TEST_CASE("termes generate terrain and termes compile --compiler sat with parameters and "

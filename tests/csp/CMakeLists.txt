@@ -14,7 +14,7 @@ termes_add_test_executable(csp_tests
   LIBRARIES
     termes_csp csp_example_models)
 
-# csp-examples from the command line: the contract line (CONTRACTS.md section 4) and exit
+# csp-examples from the command line: the contract line (docs/guide.md) and exit
 # status 2 on bad input.
 foreach(case "nqueens;8;--all;solutions=92 nodes=767 failures=292 seconds=[0-9]+[.][0-9]+"
              "colouring;australia;--all;solutions=18 nodes="
@@ -33,4 +33,14 @@ foreach(case "nqueens;0" "nqueens;x" "nqueens;8;--ordering;best" "nqueens"
   string(JOIN "_" test_name ${case})
   add_test(NAME "csp-examples:bad_input_${test_name}"
            COMMAND sh -c "\"$0\" \"$@\"; test $? -eq 2" $<TARGET_FILE:csp-examples> ${case})
+endforeach()
+# Exit statuses: 1 no solution exists (3 queens), 11 a limit stopped the search first, 0 with
+# the long ordering names shared with termes compile.
+foreach(case "1;nqueens;3" "11;nqueens;16;--all;--node-limit;100"
+             "0;nqueens;8;--ordering;smallest-domain;--values;least-constraining;--quiet")
+  list(POP_FRONT case expected_status)
+  string(JOIN "_" test_name ${case})
+  add_test(NAME "csp-examples:status_${expected_status}_${test_name}"
+           COMMAND sh -c "\"$0\" \"$@\" >/dev/null; test $? -eq ${expected_status}"
+                   $<TARGET_FILE:csp-examples> ${case})
 endforeach()

@@ -111,7 +111,7 @@ CompileOptions with_orderings(std::string_view variable, std::string_view value)
 
 }  // namespace
 
-TEST_CASE("both CSP compilers are registered, complete, by the names of CONTRACTS.md",
+TEST_CASE("both CSP compilers are registered, complete, by the names of docs/compilers.md",
           "[csp-compilers]") {
   for (const std::string& name : csp_compilers) {
     const Compiler& c = compiler_named(name);

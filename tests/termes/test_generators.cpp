@@ -10,7 +10,7 @@
 
 using namespace termes;
 
-TEST_CASE("families are named as in CONTRACTS.md", "[generators]") {
+TEST_CASE("families are named as in docs/compilers.md", "[generators]") {
   for (const Family f : all_families) CHECK(family_from_string(to_string(f)) == f);
   CHECK(family_from_string("random-buildable") == Family::random_buildable);
   CHECK_FALSE(family_from_string("flats"));

@@ -1,4 +1,4 @@
-// The map JSON format termes-map/1 (CONTRACTS.md section 2): round trips and every error path.
+// The map JSON format termes-map/1 (docs/formats.md, "Maps"): round trips and every error path.
 #include <catch2/catch.hpp>
 
 #include "support/ascii_picture.hpp"

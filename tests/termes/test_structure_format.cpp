@@ -1,4 +1,4 @@
-// The structure text format (CONTRACTS.md section 1): reading, writing, every error path.
+// The structure text format (docs/formats.md, "Structures"): reading, writing, every error path.
 #include <catch2/catch.hpp>
 
 #include "termes/input_error.hpp"

@@ -1,4 +1,4 @@
-// The one validator (CONTRACTS.md section 3) on hand-made maps: valid ones, and maps that break
+// The one validator (docs/formats.md, "What a valid map is") on hand-made maps: valid ones, and maps that break
 // exactly one property, each reported at the right location.
 #include <catch2/catch.hpp>
 

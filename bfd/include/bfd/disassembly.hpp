@@ -6,7 +6,7 @@
 // earlier-removed endpoint. A location v may be removed when
 //   - v is the start only if it is the last location left ("the start goes last");
 //   - v is an exit only if none of its neighbours is removed yet (an exit has only incoming
-//     edges, CONTRACTS.md 3.5);
+//     edges, docs/formats.md, property 5);
 //   - v is not an exit and has a traversable neighbour already removed (Property 3: v gets a
 //     traversable outgoing edge towards the exits);
 //   - v is not between two unremoved locations, west+east or north+south (Property 2: those

@@ -1,4 +1,4 @@
-// Every compiler of the project, by the names of CONTRACTS.md: the one registry that the CLI,
+// Every compiler of the project, by the names of docs/compilers.md: the one registry that the CLI,
 // termes-bench and the tests use.
 #pragma once
 

@@ -80,7 +80,7 @@ struct CompileResult {
 class Compiler {
  public:
   virtual ~Compiler() = default;
-  virtual std::string name() const = 0;         // as in CONTRACTS.md, e.g. "bfd-planar"
+  virtual std::string name() const = 0;         // as in docs/compilers.md, e.g. "bfd-planar"
   virtual std::string description() const = 0;  // one line, names the paper section
   // Complete compilers decide: a map or "unbuildable" unless a limit stops them.
   virtual bool is_complete() const = 0;

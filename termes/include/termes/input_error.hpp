@@ -32,7 +32,13 @@ struct TextPosition {
 };
 TextPosition position_of_offset(std::string_view text, std::size_t offset);
 
-// Reads a whole file ("-" is standard input). Throws InputError if it cannot be read.
+// Reads a whole file ("-" is standard input). Throws InputError if it cannot be read, or if it
+// is a directory.
 std::string read_text_file(const std::string& path);
+
+// A piece of input as it may be shown in a message: at most `max_chars` characters (then
+// "... (N bytes)"), control bytes and bytes >= 0x7f as \xNN, so that no message floods or
+// reprograms a terminal.
+std::string printable_excerpt(std::string_view text, std::size_t max_chars = 40);
 
 }  // namespace termes

@@ -1,4 +1,4 @@
-// The map JSON format `termes-map/1` of CONTRACTS.md section 2, read and written in a streaming
+// The map JSON format `termes-map/1` of docs/formats.md, "Maps", read and written in a streaming
 // way so that maps of 16 million locations (about 0.7 GB of JSON) need no document tree.
 #pragma once
 

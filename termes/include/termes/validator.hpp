@@ -1,4 +1,4 @@
-// The ONE map validator of the project (CONTRACTS.md section 3). Every compiler's result and
+// The ONE map validator of the project (docs/formats.md, "What a valid map is"). Every compiler's result and
 // every test goes through it. Linear time and memory in the number of cells.
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace termes {
 
-// The properties of a valid map, numbered as in CONTRACTS.md section 3 (1-4 as in Sec. 3 of the
+// The properties of a valid map, numbered as in docs/formats.md, "What a valid map is" (1-4 as in Sec. 3 of the
 // paper; 0 and 5 make explicit what the paper assumes).
 enum class Property : std::uint8_t {
   every_edge_directed = 0,  // each 4-adjacent pair has exactly one direction

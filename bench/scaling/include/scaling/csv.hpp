@@ -1,4 +1,4 @@
-// The CSV of termes-bench (CONTRACTS.md section 4): a header line, then one row per run,
+// The CSV of termes-bench (docs/guide.md): a header line, then one row per run,
 //   compiler,family,size,locations,bricks,run,seed,status,seconds,peak_rss_kb
 // Files written by several shards concatenate: a reader skips every header line.
 #pragma once

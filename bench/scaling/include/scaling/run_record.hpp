@@ -1,5 +1,5 @@
 // One measured run of a scaling experiment: what was compiled, how it ended, how long it took and
-// how much memory it used. One CSV row per run (csv.hpp), CONTRACTS.md section 4.
+// how much memory it used. One CSV row per run (csv.hpp), docs/guide.md.
 #pragma once
 
 #include <cstdint>
