@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "front_end.hpp"
 #include "structure_and_map_input.hpp"
 #include "termes/simulation.hpp"
 #include "termes/validator.hpp"
@@ -28,6 +29,7 @@ struct SimulateCommandOptions {
   std::uint32_t runs = 1;
   std::uint64_t seed = 1;
   std::uint64_t max_steps = SimulationOptions{}.max_steps;
+  double time_limit = 0;
   bool uniform = false;
   std::string spacing = to_string(SpacingRule::yield_to_robots_ahead);
   bool quiet = false;
@@ -43,7 +45,7 @@ Command add_simulate_command(CLI::App& parent) {
       "Run k (from 1) uses seed S + k - 1. Output: one CSV row per run "
       "(run,seed,outcome,steps,trips,wasted_trips), then a summary line of the steps of the "
       "completed runs.\nExit status: 0 every run completed; 1 some run deadlocked or reached "
-      "--max-steps; 2 bad input.");
+      "--max-steps; 11 --time-limit reached first; 2 bad input.");
   app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for standard input)")
       ->required();
   app->add_option("MAP", options->map_path,
@@ -61,6 +63,11 @@ Command add_simulate_command(CLI::App& parent) {
   app->add_option("--max-steps", options->max_steps,
                   "give a run up after this many steps; 0: never")
       ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
+      ->capture_default_str();
+  app->add_option("--time-limit", options->time_limit,
+                  "seconds for all runs together; a run cut short ends as time-limit and the "
+                  "runs after it are not started; 0 means no limit")
+      ->check(front_end::non_negative_number())
       ->capture_default_str();
   app->add_flag("--uniform", options->uniform,
                 "ignore the map's probabilities: every traversable child equally likely");
@@ -82,6 +89,7 @@ Command add_simulate_command(CLI::App& parent) {
                                        options->map_path, report.summary());
 
             SimulationOptions simulation;
+            const auto started = std::chrono::steady_clock::now();
             simulation.robots = options->robots;
             simulation.max_steps = options->max_steps;
             simulation.use_map_probabilities = !options->uniform;
@@ -105,8 +113,19 @@ Command add_simulate_command(CLI::App& parent) {
 
             std::cout << "run,seed,outcome,steps,trips,wasted_trips\n";
             std::vector<std::uint64_t> completed_steps;
+            bool timed_out = false;
             for (run = 1; run <= options->runs; ++run) {
               simulation.seed = options->seed + run - 1;
+              if (options->time_limit > 0) {
+                const double used =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
+                        .count();
+                if (used >= options->time_limit) {
+                  timed_out = true;
+                  break;
+                }
+                simulation.time_limit_seconds = options->time_limit - used;
+              }
               const SimulationResult result =
                   simulate_construction(structure, map_file.map, simulation);
               if (show_progress) std::fprintf(stderr, "\r\033[K");
@@ -114,6 +133,7 @@ Command add_simulate_command(CLI::App& parent) {
                                        to_string(result.outcome), result.steps, result.trips,
                                        result.wasted_trips)
                         << std::flush;
+              timed_out |= result.outcome == SimulationOutcome::time_limit;
               if (result.outcome == SimulationOutcome::completed)
                 completed_steps.push_back(result.steps);
               else if (!options->quiet && !result.deadlock_report.empty())
@@ -121,7 +141,7 @@ Command add_simulate_command(CLI::App& parent) {
             }
             if (completed_steps.empty()) {
               std::cout << fmt::format("steps: no run of {} completed\n", options->runs);
-              return exit_incomplete;
+              return timed_out ? exit_undecided : exit_incomplete;
             }
             double sum = 0;
             for (const std::uint64_t s : completed_steps) sum += static_cast<double>(s);
@@ -131,7 +151,8 @@ Command add_simulate_command(CLI::App& parent) {
                 *std::min_element(completed_steps.begin(), completed_steps.end()),
                 *std::max_element(completed_steps.begin(), completed_steps.end()),
                 completed_steps.size(), options->runs, options->robots);
-            return completed_steps.size() == options->runs ? exit_ok : exit_incomplete;
+            if (completed_steps.size() == options->runs) return exit_ok;
+            return timed_out ? exit_undecided : exit_incomplete;
           }};
 }
 

@@ -168,8 +168,9 @@ std::string StopCondition::reason() const {
 }
 
 double StopCondition::release_seconds() const {
-  // Freeing 10^6 locations' worth of solver (about a gigabyte of small blocks) takes 0.3-0.5 s.
-  return 0.5 * static_cast<double>(rss_kb_) / (1024.0 * 1024.0);
+  // Freeing 10^6 locations' worth of solver (about a gigabyte of small blocks) takes 0.3-0.5 s,
+  // and up to 0.7 s on a busy machine.
+  return 0.7 * static_cast<double>(rss_kb_) / (1024.0 * 1024.0);
 }
 
 double StopCondition::remaining_seconds() {

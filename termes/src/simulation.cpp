@@ -1,6 +1,7 @@
 #include "termes/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <array>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@ const char* to_string(SimulationOutcome outcome) {
     case SimulationOutcome::completed: return "completed";
     case SimulationOutcome::deadlock: return "deadlock";
     case SimulationOutcome::step_limit: return "step-limit";
+    case SimulationOutcome::time_limit: return "time-limit";
   }
   return "?";
 }
@@ -88,6 +90,10 @@ class Construction {
     while (bricks_left_ > 0) {
       if (options_.max_steps > 0 && result_.steps >= options_.max_steps)
         return finish(SimulationOutcome::step_limit);
+      if (options_.time_limit_seconds > 0 && (result_.steps & 1023u) == 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >=
+              options_.time_limit_seconds)
+        return finish(SimulationOutcome::time_limit);
       ++result_.steps;
       // Fisher-Yates: every robot acts once per step, in a random order.
       for (std::size_t k = order.size(); k > 1; --k)
@@ -345,6 +351,7 @@ class Construction {
   std::uint64_t bricks_left_ = 0;
   std::uint64_t last_attachment_step_ = 0;
   SimulationResult result_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace

@@ -143,7 +143,7 @@ class StopCondition {
   std::uint32_t calls_ = 0;
   std::uint32_t stride_ = 1;  // calls of should_stop between looks at the clock
   std::uint64_t rss_kb_ = 0;  // resident memory at the last look at /proc
-  // Time to free the memory in use (0.5 s per GiB of rss_kb_): a compiler stopped by the time
+  // Time to free the memory in use (0.7 s per GiB of rss_kb_): a compiler stopped by the time
   // limit stops this much earlier, so that the limit also covers releasing its data.
   double release_seconds() const;
   enum class Why { none, time, nodes, memory, cancelled } why_ = Why::none;

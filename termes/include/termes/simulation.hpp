@@ -57,6 +57,9 @@ struct SimulationOptions {
   std::uint64_t seed = 1;
   // Give up after this many steps (outcome step_limit); 0: no limit.
   std::uint64_t max_steps = 1'000'000'000;
+  // Give up after this many seconds of wall time (outcome time_limit); 0: no limit. The clock
+  // is read every 1024 steps.
+  double time_limit_seconds = 0;
   // Use the map's transition probabilities if it has any (true), or the uniform baseline
   // (every traversable child equally likely) regardless (false).
   bool use_map_probabilities = true;
@@ -76,6 +79,7 @@ enum class SimulationOutcome {
   completed,   // every location reached its target height
   deadlock,    // provably stuck: see SimulationResult::deadlock_report
   step_limit,  // max_steps reached first
+  time_limit,  // time_limit_seconds reached first
 };
 const char* to_string(SimulationOutcome outcome);
 
