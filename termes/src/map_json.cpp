@@ -46,8 +46,8 @@ class TrackedIterator {
     ++p_;
     return copy;
   }
+  // C++20 derives != from ==.
   friend bool operator==(const TrackedIterator& a, const TrackedIterator& b) { return a.p_ == b.p_; }
-  friend bool operator!=(const TrackedIterator& a, const TrackedIterator& b) { return a.p_ != b.p_; }
 
  private:
   const char* p_ = nullptr;
