@@ -13,6 +13,7 @@ endif()
 
 option(TERMES_WERROR "Treat compiler warnings as errors" OFF)
 option(TERMES_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(TERMES_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see the fuzz preset)" OFF)
 
 # Every target of the project links this to get the same warning set.
 add_library(termes_warnings INTERFACE)
@@ -44,4 +45,8 @@ if(TERMES_BUILD_TESTS)
   include(CTest)
   include(Catch)
   add_subdirectory(tests)
+endif()
+
+if(TERMES_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

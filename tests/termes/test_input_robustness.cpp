@@ -1,5 +1,10 @@
 // Malformed input never crashes a reader: random mutations of valid structure files and map files
 // are either read or rejected with an InputError that names a position.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "termes/generators.hpp"
@@ -29,6 +34,16 @@ std::string mutate(const std::string& text, Random& random) {
     }
   }
   return out;
+}
+
+// The committed seed inputs of a libFuzzer harness (tests/fuzz/corpus/NAME), sorted by name.
+std::vector<std::filesystem::path> fuzz_corpus(const std::string& harness) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(TERMES_SOURCE_DIR "/tests/fuzz/corpus/" + harness))
+    if (entry.is_regular_file()) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace
@@ -75,4 +90,29 @@ TEST_CASE("mutated map files are read or rejected with a position, never a crash
     }
   }
   CHECK(rejected > 1000);
+}
+
+// The fuzz harnesses (tests/fuzz) run only in the clang build; their committed corpus, which
+// holds the inputs of past findings, is replayed through the readers here in every build.
+TEST_CASE("the committed fuzz corpus of the readers is read or rejected with a position",
+          "[robustness][fuzz]") {
+  int read = 0, rejected = 0;
+  for (const std::string harness : {"structure_text", "map_json", "probabilities"})
+    for (const auto& path : fuzz_corpus(harness)) {
+      INFO(path.string());
+      const std::string text = read_text_file(path.string());
+      try {
+        const Structure s = harness == "structure_text"
+                                ? parse_structure(text, "corpus.txt")
+                                : parse_map_json(text, "corpus.json").structure;
+        CHECK(structure_problem(s).empty());
+        ++read;
+      } catch (const InputError& e) {
+        ++rejected;
+        CHECK(e.line() >= 1);
+        CHECK(e.column() >= 1);
+      }
+    }
+  CHECK(read > 10);
+  CHECK(rejected > 10);
 }
