@@ -130,9 +130,10 @@ MethodOutcome run_slsqp(const VisitingObjective& objective, const TransitionProb
   for (std::size_t t = 0; t < tails; ++t)
     for (std::size_t k = tail_first[t]; k < tail_first[t + 1]; ++k) {
       const double degree = static_cast<double>(tail_first[t + 1] - tail_first[t]);
-      x[k] = start[free_edges[k]];
       lower[k] = options.min_probability;
-      upper[k] = 1.0 - (degree - 1.0) * options.min_probability;
+      upper[k] = std::max(lower[k], 1.0 - (degree - 1.0) * options.min_probability);
+      // The projected start can lie a rounding step outside [lower, upper], which NLopt refuses.
+      x[k] = std::clamp(start[free_edges[k]], lower[k], upper[k]);
     }
 
   struct Context {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "termes/generators.hpp"
+#include "termes/map_json.hpp"
 #include "termes/optimization.hpp"
 #include "termes/probabilities.hpp"
 
@@ -129,4 +130,23 @@ TEST_CASE("projection onto the constraints", "[optimization]") {
   for (std::size_t e = 0; e < uniform.size(); ++e) CHECK(same[e] == Approx(uniform[e]));
   CHECK_THROWS_AS(project_onto_constraints(graph, uniform, 0.6), std::invalid_argument);
   CHECK_THROWS_AS(project_onto_constraints(graph, uniform, 0.0), std::invalid_argument);
+}
+
+// Found by fuzzing (tests/fuzz, fuzz_probabilities): starting SLSQP from the probabilities that
+// `termes optimize` stored for docs/examples/developers.txt, with P_min = 1/12, the projected
+// start lies one rounding step above the upper bound 1 - (k - 1) P_min of an edge, and NLopt
+// refused it ("bounds 5 fail") with an exception that escaped the optimiser.
+TEST_CASE("SLSQP starts from a point at its upper bound", "[optimization][fuzz]") {
+  const MapFile file = read_map_file(TERMES_SOURCE_DIR
+                                     "/tests/fuzz/corpus/probabilities/optimised-developers.json");
+  const TransitionGraph graph(file.structure, file.map);
+  const VisitingObjective objective(graph, unit_demand(graph));
+  OptimizationOptions options = with_method(OptimizationMethod::slsqp);
+  options.min_probability = largest_feasible_min_probability(graph) / 4;
+  options.max_iterations = 8;
+  const TransitionProbabilities stored = transition_probabilities_of(graph, file.map);
+  OptimizationResult result;
+  REQUIRE_NOTHROW(result = optimize_transition_probabilities(objective, stored, options));
+  CHECK(constraint_violation(graph, result.transition, options.min_probability) < 1e-12);
+  CHECK(result.objective <= result.initial_objective);
 }
