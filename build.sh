@@ -2,6 +2,9 @@
 # The one entry point on a fresh Debian 12 machine (as root, or with sudo):
 #   ./build.sh example   install what is missing, build, compile the bundled example, draw its map
 #   ./build.sh test      install what is missing, build, run the whole test suite through ctest
+#   ./build.sh sanitizers  also install clang; the test suite under AddressSanitizer and
+#                        UndefinedBehaviorSanitizer (asan preset), then every libFuzzer harness of
+#                        tests/fuzz over its committed corpus and briefly beyond (fuzz preset)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -9,9 +12,14 @@ cd "$(dirname "$0")"
 packages=(build-essential cmake libboost-graph-dev libeigen3-dev catch2 libfmt-dev libcli11-dev
           nlohmann-json3-dev libnlopt-cxx-dev libcadical-dev gnuplot-nox)
 
+# What ./build.sh sanitizers needs on top: clang++ with libFuzzer and the sanitizer runtimes,
+# and llvm-symbolizer for readable stack traces.
+sanitizer_packages=(clang libclang-rt-14-dev llvm-14)
+
+# install_missing PACKAGE...: installs those of the packages that are not installed yet.
 install_missing() {
   local missing=()
-  for package in "${packages[@]}"; do
+  for package in "$@"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
       missing+=("$package")
   done
@@ -28,9 +36,47 @@ build() {
   cmake --build --preset release -j "$(nproc)"
 }
 
+# Every harness of tests/fuzz: first each committed input once (the regression inputs), then
+# fuzzing from the corpus for FUZZ_SECONDS (default 20) seconds. New inputs go to a scratch
+# folder, never into the committed corpus; a finding stops with a non-zero status and leaves
+# the input under build/fuzz/findings/HARNESS/.
+run_fuzzers() {
+  local seconds="${FUZZ_SECONDS:-20}" passed=0
+  local symbolizer=/usr/bin/llvm-symbolizer-14
+  [ -x "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  for corpus in tests/fuzz/corpus/*/; do
+    local harness
+    harness="$(basename "$corpus")"
+    local binary="build/fuzz/tests/fuzz/fuzz_$harness"
+    local findings="build/fuzz/findings/$harness"
+    local scratch="build/fuzz/scratch/$harness"
+    local dictionary=()
+    case "$harness" in
+      structure_text) dictionary=(-dict=tests/fuzz/structure_text.dict) ;;
+      map_json | probabilities) dictionary=(-dict=tests/fuzz/map_json.dict) ;;
+    esac
+    rm -rf "$scratch"
+    mkdir -p "$findings" "$scratch"
+    local log="build/fuzz/findings/$harness.log"
+    echo "build.sh: fuzz_$harness: $(ls "$corpus" | wc -l) committed inputs once, then fuzzing for $seconds s"
+    if ! "$binary" -artifact_prefix="$findings/" "$corpus"* >"$log" 2>&1 ||
+       ! "$binary" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+           -print_final_stats=1 -artifact_prefix="$findings/" "${dictionary[@]}" \
+           "$scratch" "$corpus" >>"$log" 2>&1; then
+      tail -n 60 "$log"
+      echo "build.sh: fuzz_$harness found a problem; the input is in $findings/, the log $log" >&2
+      return 1
+    fi
+    grep -E "^#[0-9]+[[:space:]]+DONE|^stat::number_of_executed_units" "$log" | sed "s/^/  /"
+    passed=$((passed + 1))
+  done
+  echo "fuzz: $passed passed, 0 failed"
+}
+
 case "${1:-}" in
   example)
-    install_missing
+    install_missing "${packages[@]}"
     build
     # The bundled example: buildable, yet breadth-first disassembly gets stuck on it; the exact
     # compiler (the default) finds its map. The picture goes to stdout, the validation line to
@@ -38,12 +84,21 @@ case "${1:-}" in
     build/release/apps/termes/termes compile docs/examples/developers.txt --format ascii
     ;;
   test)
-    install_missing
+    install_missing "${packages[@]}"
     build
     ctest --preset release
     ;;
+  sanitizers)
+    install_missing "${packages[@]}" "${sanitizer_packages[@]}"
+    cmake --preset asan >/dev/null
+    cmake --build --preset asan -j "$(nproc)"
+    ctest --preset asan
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz -j "$(nproc)"
+    run_fuzzers
+    ;;
   *)
-    echo "usage: ./build.sh example | test" >&2
+    echo "usage: ./build.sh example | test | sanitizers" >&2
     exit 2
     ;;
 esac
