@@ -243,8 +243,15 @@ MethodOutcome run_projected_gradient(const VisitingObjective& objective,
       break;
     }
     bool accepted = false;
+    bool out_of_time = false;
     double candidate_value = value;
     while (step > 1e-30) {
+      // One evaluation takes about 0.5 s at 4 x 10^6 locations, and a line search may need
+      // many: the limit is looked at before each (the last accepted point is kept).
+      if (options.time_limit_seconds > 0 && clock.seconds() >= options.time_limit_seconds) {
+        out_of_time = true;
+        break;
+      }
       for (std::size_t v = 0; v < graph.node_count(); ++v) {
         const std::size_t begin = graph.first_edge(v), degree = graph.out_degree(v);
         if (degree == 0) continue;
@@ -264,6 +271,10 @@ MethodOutcome run_projected_gradient(const VisitingObjective& objective,
       }
       if (predicted >= 0) break;  // projected gradient is zero: a stationary point
       step *= 0.5;
+    }
+    if (out_of_time) {
+      outcome.stop_reason = "time limit";
+      break;
     }
     ++outcome.iterations;
     if (!accepted) {

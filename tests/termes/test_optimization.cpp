@@ -150,3 +150,16 @@ TEST_CASE("SLSQP starts from a point at its upper bound", "[optimization][fuzz]"
   CHECK(constraint_violation(graph, result.transition, options.min_probability) < 1e-12);
   CHECK(result.objective <= result.initial_objective);
 }
+
+TEST_CASE("a time limit shorter than one evaluation stops the projected gradient after the first",
+          "[optimization][limits]") {
+  const Instance instance(generate(Family::random_buildable, {300, 1, 7}));
+  const VisitingObjective objective(instance.graph, unit_demand(instance.graph));
+  OptimizationOptions options = with_method(OptimizationMethod::projected_gradient);
+  options.time_limit_seconds = 1e-6;  // less than one evaluation
+  const OptimizationResult result = optimize_transition_probabilities(
+      objective, uniform_transition_probabilities(instance.graph), options);
+  CHECK(result.stop_reason == "time limit");
+  CHECK(result.iterations == 0);
+  CHECK(result.objective <= result.initial_objective);
+}
