@@ -103,7 +103,12 @@ StopCondition::StopCondition(const CompileOptions& options)
       start_(std::chrono::steady_clock::now()),
       last_report_(start_),
       last_look_(start_),
-      last_memory_look_(start_) {}
+      last_memory_look_(start_),
+      // Only what is built under this condition is freed at its end: the process's memory
+      // before (the structure, a sanitizer's shadow memory) is not counted.
+      baseline_rss_kb_(options.time_limit_seconds > 0 ? current_rss_kb() : 0) {
+  rss_kb_ = baseline_rss_kb_;
+}
 
 bool StopCondition::should_stop(std::uint64_t nodes) {
   if (why_ != Why::none) return true;
@@ -170,7 +175,8 @@ std::string StopCondition::reason() const {
 double StopCondition::release_seconds() const {
   // Freeing 10^6 locations' worth of solver (about a gigabyte of small blocks) takes 0.3-0.5 s,
   // and up to 0.7 s on a busy machine.
-  return 0.7 * static_cast<double>(rss_kb_) / (1024.0 * 1024.0);
+  const std::uint64_t built_kb = rss_kb_ > baseline_rss_kb_ ? rss_kb_ - baseline_rss_kb_ : 0;
+  return 0.7 * static_cast<double>(built_kb) / (1024.0 * 1024.0);
 }
 
 double StopCondition::remaining_seconds() {

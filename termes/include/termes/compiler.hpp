@@ -143,8 +143,10 @@ class StopCondition {
   std::uint32_t calls_ = 0;
   std::uint32_t stride_ = 1;  // calls of should_stop between looks at the clock
   std::uint64_t rss_kb_ = 0;  // resident memory at the last look at /proc
-  // Time to free the memory in use (0.7 s per GiB of rss_kb_): a compiler stopped by the time
-  // limit stops this much earlier, so that the limit also covers releasing its data.
+  std::uint64_t baseline_rss_kb_ = 0;  // when the condition was made (with a time limit)
+  // Time to free the memory built since the condition was made (0.7 s per GiB): a compiler
+  // stopped by the time limit stops this much earlier, so that the limit also covers releasing
+  // its data.
   double release_seconds() const;
   enum class Why { none, time, nodes, memory, cancelled } why_ = Why::none;
 };
