@@ -116,7 +116,7 @@ Command add_compile_command(CLI::App& parent) {
             if (const std::string problem = structure_problem(structure); !problem.empty())
               throw InputError(options->structure_path, 1, 1, problem);
             const Compiler& compiler = *builtin_compilers().find(options->compiler);
-            if (compiler.name() != "edge-csp" && compiler.name() != "location-csp" &&
+            if (!compiler.takes_search_orderings() &&
                 (!options->variable_ordering.empty() || !options->value_ordering.empty()))
               throw std::invalid_argument(
                   "--variable-ordering and --value-ordering choose the search order of edge-csp "

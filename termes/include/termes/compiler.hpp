@@ -89,6 +89,9 @@ class Compiler {
   // The names CompileOptions::parameters may use, each with a one-line description of its
   // values; none by default.
   virtual std::vector<std::pair<std::string, std::string>> parameters() const { return {}; }
+  // Whether CompileOptions::variable_ordering and value_ordering mean anything to it (the CSP
+  // compilers); front ends refuse them for the others.
+  virtual bool takes_search_orderings() const { return false; }
 };
 
 class CompilerRegistry {

@@ -210,6 +210,7 @@ class MapCspCompiler final : public Compiler {
   std::string name() const override { return name_; }
   std::string description() const override { return description_; }
   bool is_complete() const override { return true; }
+  bool takes_search_orderings() const override { return true; }
   std::vector<std::pair<std::string, std::string>> parameters() const override {
     return {{"acyclicity", "cycle-check (default, the paper's incremental cycle check) or faces "
                            "(the sat compiler's face constraints)"}};
