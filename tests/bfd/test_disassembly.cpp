@@ -283,18 +283,20 @@ TEST_CASE("limits give undecided with the limit as the reason", "[bfd][limits]")
 }
 
 TEST_CASE("bfd0 respects the time limit and reports progress", "[bfd][limits]") {
-  const Structure s = flat_square(120);  // about 2 s for bfd0 in Release
+  // Quadratic for bfd0: about 15 s in Release, so the limit is reached on any machine. Progress
+  // is reported at most every 0.2 s, and a limit of 1 s leaves room for a busy machine.
+  const Structure s = flat_square(200);
   std::vector<CompileProgress> reports;
   CompileOptions options;
-  options.time_limit_seconds = 0.3;
+  options.time_limit_seconds = 1.0;
   options.progress = [&reports](const CompileProgress& p) { reports.push_back(p); };
   const CompileResult result = run_compiler(*builtin_compilers().find("bfd0"), s, options);
   CHECK(result.status == CompileStatus::undecided);
-  CHECK(contains(result.reason, "time limit of 0.3 s reached"));
+  CHECK(contains(result.reason, "time limit of 1 s reached"));
   REQUIRE_FALSE(reports.empty());
   CHECK(reports.front().phase == "disassembly");
-  CHECK(reports.front().total == 14400);
-  CHECK(reports.back().done < 14400);
+  CHECK(reports.front().total == 40000);
+  CHECK(reports.back().done < 40000);
 }
 
 TEST_CASE("GridNeighbours agrees with Structure::neighbour and exact division", "[bfd]") {

@@ -402,7 +402,9 @@ TEST_CASE("node and time limits and cancellation give undecided, never a wrong v
     CHECK_THAT(by_nodes.reason, Catch::Contains("node limit of 200 reached"));
 
     CompileOptions time;
-    time.time_limit_seconds = 0.3;
+    // Progress is reported at most every 0.2 s: a limit well past that leaves room for a busy
+    // machine to deschedule the test for a while and still see a report.
+    time.time_limit_seconds = 1.0;
     std::uint64_t progress_reports = 0;
     time.progress = [&](const CompileProgress& p) {
       ++progress_reports;
@@ -410,8 +412,8 @@ TEST_CASE("node and time limits and cancellation give undecided, never a wrong v
     };
     const CompileResult by_time = run_compiler(c, pocket, time);
     CHECK(by_time.status == CompileStatus::undecided);
-    CHECK_THAT(by_time.reason, Catch::Contains("time limit of 0.3 s reached"));
-    CHECK(by_time.statistics.seconds < 2.0);
+    CHECK_THAT(by_time.reason, Catch::Contains("time limit of 1 s reached"));
+    CHECK(by_time.statistics.seconds < 3.0);
     CHECK(progress_reports > 0);
 
     std::atomic<bool> cancel{true};
