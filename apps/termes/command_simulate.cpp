@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "front_end.hpp"
 #include "structure_and_map_input.hpp"
+#include "termes/probability_check.hpp"
 #include "termes/simulation.hpp"
 #include "termes/validator.hpp"
 
@@ -31,9 +32,42 @@ struct SimulateCommandOptions {
   std::uint64_t max_steps = SimulationOptions{}.max_steps;
   double time_limit = 0;
   bool uniform = false;
+  bool warn_probabilities = false;
   std::string spacing = to_string(SpacingRule::yield_to_robots_ahead);
   bool quiet = false;
 };
+
+// Refuses (exit 2) probabilities robots cannot follow, or warns with --warn-probabilities; says
+// when there are none and the uniform ones of Sec. 8's baseline are used instead.
+void check_map_probabilities(const SimulateCommandOptions& options, const Structure& structure,
+                             const Map& map) {
+  if (options.uniform) return;
+  if (!map.has_probabilities()) {
+    if (!options.quiet)
+      std::cerr << fmt::format(
+          "note: {} has no transition probabilities, so every traversable child is equally "
+          "likely; `termes optimize` computes probabilities that build faster\n",
+          options.map_path);
+    return;
+  }
+  ProbabilityCheckOptions check;
+  check.max_listed = 5;
+  const ProbabilityReport report = check_probabilities(structure, map, check);
+  if (report.ok()) return;
+  if (options.warn_probabilities) {
+    if (options.quiet) return;
+    for (const std::string& line : report.lines())
+      std::cerr << fmt::format("warning: {}: {}\n", options.map_path, line);
+    std::cerr << fmt::format("warning: {}: {}; simulating anyway\n", options.map_path,
+                             report.summary());
+    return;
+  }
+  throw InputError(options.map_path, 0, 0,
+                   fmt::format("{}; {} (`termes validate` lists them all). --uniform ignores the "
+                               "map's probabilities, `termes optimize` computes valid ones, "
+                               "--warn-probabilities simulates anyway",
+                               report.lines(1).front(), report.summary()));
+}
 
 }  // namespace
 
@@ -42,10 +76,12 @@ Command add_simulate_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "simulate", "Simulate robots building the structure along the map (Sec. 8)");
   app->footer(
-      "Run k (from 1) uses seed S + k - 1. Output: one CSV row per run "
-      "(run,seed,outcome,steps,trips,wasted_trips), then a summary line of the steps of the "
-      "completed runs.\nExit status: 0 every run completed; 1 some run deadlocked or reached "
-      "--max-steps; 11 --time-limit reached first; 2 bad input.");
+      "Run k (from 1) uses seed S + k - 1. Standard output: one CSV row per run "
+      "(run,seed,outcome,steps,trips,wasted_trips); standard error: a summary of the steps of "
+      "the completed runs. The map's transition probabilities must be ones robots can follow "
+      "(see termes validate); a map without them is walked with uniform ones.\nExit status: 0 "
+      "every run completed; 1 some run deadlocked or reached --max-steps; 11 --time-limit "
+      "reached first; 2 bad input.");
   app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for standard input)")
       ->required();
   app->add_option("MAP", options->map_path,
@@ -65,12 +101,15 @@ Command add_simulate_command(CLI::App& parent) {
       ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app->add_option("--time-limit", options->time_limit,
-                  "seconds for all runs together; a run cut short ends as time-limit and the "
-                  "runs after it are not started; 0 means no limit")
+                  "seconds for the whole command, reading the input included; a run cut short "
+                  "ends as time-limit and the runs after it are not started; 0 means no limit")
       ->check(front_end::non_negative_number())
       ->capture_default_str();
   app->add_flag("--uniform", options->uniform,
                 "ignore the map's probabilities: every traversable child equally likely");
+  app->add_flag("--warn-probabilities", options->warn_probabilities,
+                "simulate even if the map's probabilities have problems (missing, 0, not "
+                "summing to 1, on steep edges), with a warning");
   app->add_option("--spacing", options->spacing,
                   "yield-to-robots-ahead (keep away from robots ahead) or strict (from all "
                   "robots; can deadlock)")
@@ -79,6 +118,7 @@ Command add_simulate_command(CLI::App& parent) {
       ->capture_default_str();
   app->add_flag("--quiet", options->quiet, "no progress display and no deadlock reports");
   return {app, [options] {
+            const auto started = std::chrono::steady_clock::now();
             const StructureAndMap input =
                 read_structure_and_map(options->structure_path, options->map_path);
             const Structure& structure = input.structure;
@@ -87,9 +127,9 @@ Command add_simulate_command(CLI::App& parent) {
                 !report.valid() && !options->quiet)
               std::cerr << fmt::format("warning: {}: {}; the construction may deadlock\n",
                                        options->map_path, report.summary());
+            check_map_probabilities(*options, structure, map_file.map);
 
             SimulationOptions simulation;
-            const auto started = std::chrono::steady_clock::now();
             simulation.robots = options->robots;
             simulation.max_steps = options->max_steps;
             simulation.use_map_probabilities = !options->uniform;
@@ -139,13 +179,14 @@ Command add_simulate_command(CLI::App& parent) {
               else if (!options->quiet && !result.deadlock_report.empty())
                 std::cerr << fmt::format("run {}: {}", run, result.deadlock_report);
             }
+            // The summary goes to standard error, so that standard output stays one CSV.
             if (completed_steps.empty()) {
-              std::cout << fmt::format("steps: no run of {} completed\n", options->runs);
+              std::cerr << fmt::format("steps: no run of {} completed\n", options->runs);
               return timed_out ? exit_undecided : exit_incomplete;
             }
             double sum = 0;
             for (const std::uint64_t s : completed_steps) sum += static_cast<double>(s);
-            std::cout << fmt::format(
+            std::cerr << fmt::format(
                 "steps: mean {:.1f} min {} max {} ({} of {} runs completed, {} robots)\n",
                 sum / static_cast<double>(completed_steps.size()),
                 *std::min_element(completed_steps.begin(), completed_steps.end()),

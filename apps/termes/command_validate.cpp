@@ -1,8 +1,12 @@
-// `termes validate STRUCTURE MAP.json`: exit 0 valid; 1 invalid, one violation per line; 2 bad input.
+// `termes validate STRUCTURE MAP.json`: exit 0 valid; 1 invalid (a property or the
+// probabilities), one problem per line; 2 bad input.
 #include <iostream>
+
+#include <fmt/format.h>
 
 #include "command.hpp"
 #include "termes/map_json.hpp"
+#include "termes/probability_check.hpp"
 #include "termes/structure_format.hpp"
 #include "termes/validator.hpp"
 
@@ -14,6 +18,7 @@ struct ValidateOptions {
   std::string map_path;
   std::size_t max_lines = 100;
   bool quiet = false;
+  bool warn_probabilities = false;
   StructureInputOptions input;
 };
 }  // namespace
@@ -29,11 +34,16 @@ Command add_validate_command(CLI::App& parent) {
                   "list at most this many violations per property (all are counted)")
       ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
+  app->add_flag("--warn-probabilities", options->warn_probabilities,
+                "report problems with the map's transition probabilities as warnings on "
+                "standard error instead of calling the map invalid");
   app->add_flag("--quiet", options->quiet,
                 "no output: only the exit status (0 valid, 1 invalid, 2 bad input)");
   add_structure_input_options(*app, options->input);
-  app->footer("Exit status: 0 valid; 1 invalid (one violation per line on standard output); 2 "
-              "bad input.");
+  app->footer("A map's transition probabilities, if it has any, are checked too: every "
+              "traversable outgoing edge of a location has one above 0, they sum to 1, and "
+              "steep edges have none above 0.\nExit status: 0 valid; 1 invalid (one problem "
+              "per line on standard output, a summary on standard error); 2 bad input.");
   return {app, [options] {
             options->input.quiet = options->quiet;
             const Structure structure = read_structure(options->structure_path, options->input);
@@ -42,14 +52,31 @@ Command add_validate_command(CLI::App& parent) {
             ValidationOptions validation;
             validation.max_listed_per_property = options->max_lines;
             const ValidationReport report = validate_map(structure, map_file.map, validation);
-            if (report.valid()) {
+            ProbabilityCheckOptions probability_options;
+            probability_options.max_listed = options->max_lines;
+            const ProbabilityReport probabilities =
+                check_probabilities(structure, map_file.map, probability_options);
+            const bool warn_only = options->warn_probabilities;
+            if (warn_only && !probabilities.ok() && !options->quiet) {
+              for (const std::string& line : probabilities.lines())
+                std::cerr << "warning: " << line << '\n';
+              std::cerr << "warning: " << probabilities.summary() << '\n';
+            }
+            if (report.valid() && (probabilities.ok() || warn_only)) {
               if (!options->quiet)
-                std::cout << "valid map: " << structure.location_count() << " locations\n";
+                std::cout << fmt::format("valid map: {} locations{}\n",
+                                         structure.location_count(),
+                                         probabilities.has_probabilities && probabilities.ok()
+                                             ? ", probabilities sum to 1"
+                                             : "");
               return exit_ok;
             }
             if (options->quiet) return exit_invalid_map;
             for (const std::string& line : report.lines()) std::cout << line << '\n';
-            std::cerr << report.summary() << '\n';
+            if (!warn_only)
+              for (const std::string& line : probabilities.lines()) std::cout << line << '\n';
+            if (!report.valid()) std::cerr << report.summary() << '\n';
+            if (!warn_only && !probabilities.ok()) std::cerr << probabilities.summary() << '\n';
             return exit_invalid_map;
           }};
 }

@@ -51,9 +51,18 @@ double Map::probability(Index from, Index to) const {
   return probabilities_[slot_of(from, to).slot];
 }
 
+bool Map::has_probability(Index from, Index to) const {
+  return !probabilities_.empty() && points(from, to) && probability_given_[slot_of(from, to).slot];
+}
+
 void Map::set_probability(Index from, Index to, double p) {
-  if (probabilities_.empty()) probabilities_.assign(bits_.size() * 2, 0.0);
-  probabilities_[slot_of(from, to).slot] = p;
+  if (probabilities_.empty()) {
+    probabilities_.assign(bits_.size() * 2, 0.0);
+    probability_given_.assign(bits_.size() * 2, false);
+  }
+  const std::size_t slot = slot_of(from, to).slot;
+  probabilities_[slot] = p;
+  probability_given_[slot] = true;
 }
 
 }  // namespace termes

@@ -529,10 +529,11 @@ void emit_map_json(const Structure& s, const Map& map, const nlohmann::json& ext
   if (map.has_probabilities()) {
     buf.append(std::string_view(",\n  \"probabilities\": ["));
     first = true;
+    // Every probability that was given, steep edges included, so that a file read and written
+    // again says the same (check_probabilities judges them, not the writer).
     for_each_adjacent_pair(s, [&](Index a, Index b) {
-      if (!s.traversable(a, b)) return;
-      if (map.points(a, b)) write_edge(a, b, map.probability(a, b));
-      if (map.points(b, a)) write_edge(b, a, map.probability(b, a));
+      if (map.has_probability(a, b)) write_edge(a, b, map.probability(a, b));
+      if (map.has_probability(b, a)) write_edge(b, a, map.probability(b, a));
     });
     buf.append(std::string_view("]"));
   }

@@ -56,7 +56,7 @@ struct Robot {
 class Construction {
  public:
   Construction(const Structure& structure, const Map& map, const SimulationOptions& options)
-      : s_(structure), options_(options), random_(options.seed), links_(structure.cell_count()),
+      : started_(std::chrono::steady_clock::now()), s_(structure), options_(options), random_(options.seed), links_(structure.cell_count()),
         heights_(structure.cell_count(), 0), occupant_(structure.cell_count(), no_robot),
         robots_(options.robots) {
     for (Index i = 0; i < s_.cell_count(); ++i) {
@@ -322,14 +322,36 @@ class Construction {
       out += fmt::format("  robot {} at {} (height {}){}", r + 1, format_cell(s_, robot.at),
                          heights_[robot.at], robot.carrying ? " carries a brick" : "");
       const Links& l = links_[robot.at];
-      std::string ways;
-      for (std::uint8_t k = 0; k < l.child_count; ++k)
-        if (may_walk(l, robot.at, k))
-          ways += fmt::format("{}{}{}", ways.empty() ? "" : ", ", format_cell(s_, l.children[k]),
-                              spaced(l.children[k], r) ? "" : " (too close to a robot)");
-      out += ways.empty() ? "; no child it may walk to\n" : fmt::format("; may go to {}\n", ways);
+      std::string ways, blocked;
+      for (std::uint8_t k = 0; k < l.child_count; ++k) {
+        const Index child = l.children[k];
+        const bool walkable = may_walk(l, robot.at, k);
+        std::string& list = walkable ? ways : blocked;
+        const std::string why = !walkable              ? why_not_walkable(l, robot.at, k)
+                                : !spaced(child, r) ? " (too close to a robot)"
+                                                    : "";
+        list += fmt::format("{}{}{}", list.empty() ? "" : ", ", format_cell(s_, child), why);
+      }
+      if (!ways.empty())
+        out += fmt::format("; may go to {}", ways);
+      else if (l.child_count == 0)
+        out += "; it has no map child at all (the map is not valid there)";
+      else
+        out += "; may go nowhere";
+      if (!blocked.empty()) out += fmt::format("; not to {}", blocked);
+      out += '\n';
     }
     return out;
+  }
+
+  // Why a robot at `from` may not walk to its k-th child, as " (reason)".
+  std::string why_not_walkable(const Links& l, Index from, std::uint8_t k) const {
+    const Index to = l.children[k];
+    if (!l.child_traversable[k])
+      return fmt::format(" (too steep when finished: target heights {} and {})", s_.height(from),
+                         s_.height(to));
+    if (l.probability[k] <= 0) return " (its transition probability is 0)";
+    return fmt::format(" (now {} bricks against {} here)", heights_[to], heights_[from]);
   }
 
   SimulationResult finish(SimulationOutcome outcome) {
@@ -339,6 +361,8 @@ class Construction {
     return std::move(result_);
   }
 
+  // First, so that the time limit also covers setting up the links below.
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   const Structure& s_;
   const SimulationOptions& options_;
   Random random_;
@@ -351,7 +375,6 @@ class Construction {
   std::uint64_t bricks_left_ = 0;
   std::uint64_t last_attachment_step_ = 0;
   SimulationResult result_;
-  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace

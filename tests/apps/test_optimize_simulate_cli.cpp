@@ -1,15 +1,15 @@
 // `termes optimize` and `termes simulate` as users run them (docs/guide.md).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "support/run_program.hpp"
 #include "termes/generators.hpp"
 #include "termes/map_json.hpp"
 #include "termes/optimization.hpp"
@@ -21,23 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ProgramRun {
-  int status = -1;
-  std::string output;  // standard output and standard error together
-};
+using termes::testing::ProgramRun;
 
 ProgramRun run_termes(const std::string& arguments) {
-  const std::string command =
-      std::string(TERMES_BINARY_DIR "/apps/termes/termes ") + arguments + " 2>&1";
-  ProgramRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe))
-    run.output.append(buffer, n);
-  const int status = pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return termes::testing::run_program(std::string(TERMES_BINARY_DIR "/apps/termes/termes ") +
+                                      arguments);
 }
 
 // A scratch folder with a 6 x 6 random buildable structure and its generator's map.
@@ -67,7 +55,7 @@ TEST_CASE("termes optimize writes a valid map with feasible probabilities", "[cl
         " --output " + scratch.path("o.json") + " --heatmap-before " + scratch.path("before.svg") +
         " --heatmap-after " + scratch.path("after.svg"));
     REQUIRE(run.status == 0);
-    CHECK_THAT(run.output, Catch::Contains(std::string("optimize (") + method + "): objective"));
+    CHECK_THAT(run.err, Catch::Contains(std::string("optimize (") + method + "): objective"));
     const termes::MapFile file = termes::read_map_file(scratch.path("o.json"));
     CHECK(termes::validate_map(file.structure, file.map).valid());
     REQUIRE(file.map.has_probabilities());
@@ -90,20 +78,135 @@ TEST_CASE("termes simulate prints one row per run and the summary", "[cli][simul
   const ProgramRun run = run_termes("simulate " + scratch.path("s.txt") + " " +
                                     scratch.path("m.json") + " --robots 3 --runs 3 --seed 7");
   REQUIRE(run.status == 0);
-  CHECK_THAT(run.output,
-             Catch::StartsWith("run,seed,outcome,steps,trips,wasted_trips\n1,7,completed,"));
-  CHECK_THAT(run.output, Catch::Contains("\n3,9,completed,"));
-  CHECK_THAT(run.output, Catch::Contains("steps: mean "));
-  CHECK_THAT(run.output, Catch::Contains("(3 of 3 runs completed, 3 robots)"));
+  // Standard output is one CSV: the header and a row of six fields per run, nothing else.
+  CHECK_THAT(run.out, Catch::StartsWith("run,seed,outcome,steps,trips,wasted_trips\n1,7,completed,"));
+  CHECK_THAT(run.out, Catch::Contains("\n3,9,completed,"));
+  std::istringstream rows(run.out);
+  std::size_t row_count = 0;
+  for (std::string row; std::getline(rows, row); ++row_count)
+    CHECK(std::count(row.begin(), row.end(), ',') == 5);
+  CHECK(row_count == 4);
+  // The summary, and the note that the map has no probabilities, are on standard error.
+  CHECK_THAT(run.err, Catch::Contains("steps: mean "));
+  CHECK_THAT(run.err, Catch::Contains("(3 of 3 runs completed, 3 robots)"));
+  CHECK_THAT(run.err, Catch::Contains("has no transition probabilities"));
+  CHECK_THAT(run.err, Catch::Contains("termes optimize"));
   // Deterministic: the same command prints the same.
-  CHECK(run_termes("simulate " + scratch.path("s.txt") + " " + scratch.path("m.json") +
-                   " --robots 3 --runs 3 --seed 7")
-            .output == run.output);
+  const ProgramRun again = run_termes("simulate " + scratch.path("s.txt") + " " +
+                                      scratch.path("m.json") + " --robots 3 --runs 3 --seed 7");
+  CHECK(again.out == run.out);
+  CHECK(again.err == run.err);
   // The step limit makes runs incomplete: exit 1.
   const ProgramRun limited = run_termes("simulate " + scratch.path("s.txt") + " " +
-                                        scratch.path("m.json") + " --max-steps 3");
+                                        scratch.path("m.json") + " --max-steps 3 --quiet");
   CHECK(limited.status == 1);
-  CHECK_THAT(limited.output, Catch::Contains("1,1,step-limit,3,"));
+  CHECK_THAT(limited.out, Catch::Contains("1,1,step-limit,3,"));
+  CHECK(limited.err == "steps: no run of 1 completed\n");
+}
+
+TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate][probabilities]") {
+  const Scratch scratch;
+  // One structure with a steep edge that its map directs: (1,2) -> (2,2), heights 3 and 1.
+  std::ofstream(scratch.path("steep.txt")) << "1S 2 3\n1 2 3\n1 1 1E\n";
+  REQUIRE(run_termes("compile " + scratch.path("steep.txt") + " --output " +
+                     scratch.path("steep.json") + " --quiet")
+              .status == 0);
+  REQUIRE(run_termes("optimize " + scratch.path("steep.txt") + " " + scratch.path("steep.json") +
+                     " --output " + scratch.path("good.json") + " --quiet")
+              .status == 0);
+  const std::string structure = scratch.path("steep.txt");
+  const ProgramRun good = run_termes("validate " + structure + " " + scratch.path("good.json"));
+  CHECK(good.status == 0);
+  CHECK(good.out == "valid map: 9 locations, probabilities sum to 1\n");
+  const ProgramRun simulated = run_termes("simulate " + structure + " " + scratch.path("good.json"));
+  CHECK(simulated.status == 0);
+  CHECK_THAT(simulated.err, !Catch::Contains("no transition probabilities"));
+
+  const termes::MapFile file = termes::read_map_file(scratch.path("good.json"));
+  const termes::Structure& s = file.structure;
+  const auto at = [&s](std::uint32_t r, std::uint32_t c) { return s.index(r, c); };
+  REQUIRE(file.map.points(at(1, 2), at(2, 2)));
+  REQUIRE(!s.traversable(at(1, 2), at(2, 2)));
+  REQUIRE(file.map.points(at(0, 0), at(0, 1)));
+  REQUIRE(file.map.points(at(0, 0), at(1, 0)));
+  struct Broken {
+    const char* name;
+    termes::Map map;
+    const char* line;
+  };
+  std::vector<Broken> broken;
+  {  // The start's two edges: one loses its probability, the other keeps what it had.
+    termes::Map m(s);
+    for_each_adjacent_pair(s, [&](termes::Index a, termes::Index b) {
+      if (file.map.points(a, b)) m.set_edge(a, b);
+      if (file.map.points(b, a)) m.set_edge(b, a);
+    });
+    for_each_adjacent_pair(s, [&](termes::Index a, termes::Index b) {
+      for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, a}})
+        if (file.map.has_probability(u, v) && !(u == at(0, 0) && v == at(0, 1)))
+          m.set_probability(u, v, file.map.probability(u, v));
+    });
+    broken.push_back({"missing", m, "probabilities at (0,0): no probability for the edge to (0,1)"});
+  }
+  {
+    termes::Map m = file.map;
+    m.set_probability(at(0, 0), at(0, 1), 0.0);
+    m.set_probability(at(0, 0), at(1, 0), 1.0);
+    broken.push_back({"zero", m, "probabilities at (0,0): 0 for the edge to (0,1): robots never take it"});
+  }
+  {
+    termes::Map m = file.map;
+    m.set_probability(at(0, 0), at(0, 1), 0.7);
+    m.set_probability(at(0, 0), at(1, 0), 0.7);
+    broken.push_back({"sum", m, "probabilities at (0,0): the outgoing probabilities sum to 1.4, not 1"});
+  }
+  {
+    termes::Map m = file.map;
+    m.set_probability(at(1, 2), at(2, 2), 0.5);
+    broken.push_back({"steep", m, "probabilities at (1,2): 0.5 to (2,2), an edge robots cannot walk (heights 3 and 1)"});
+  }
+  for (const Broken& b : broken) {
+    INFO(b.name);
+    const std::string path = scratch.path(std::string(b.name) + ".json");
+    std::ofstream(path) << termes::format_map_json(s, b.map);
+    const ProgramRun invalid = run_termes("validate " + structure + " " + path);
+    CHECK(invalid.status == 1);
+    CHECK_THAT(invalid.out, Catch::Contains(b.line));
+    CHECK_THAT(invalid.err, Catch::StartsWith("probabilities: 1 problem ("));
+    const ProgramRun warned = run_termes("validate " + structure + " " + path + " --warn-probabilities");
+    CHECK(warned.status == 0);
+    CHECK(warned.out == "valid map: 9 locations\n");
+    CHECK_THAT(warned.err, Catch::Contains(std::string("warning: ") + b.line));
+    CHECK(run_termes("validate " + structure + " " + path + " --quiet").status == 1);
+
+    const ProgramRun refused = run_termes("simulate " + structure + " " + path);
+    CHECK(refused.status == 2);
+    CHECK(refused.out.empty());
+    CHECK_THAT(refused.err, Catch::Contains(path + ": " + b.line));
+    CHECK_THAT(refused.err, Catch::Contains("--uniform"));
+    CHECK_THAT(refused.err, Catch::Contains("termes optimize"));
+    CHECK(run_termes("simulate " + structure + " " + path + " --uniform").status == 0);
+    const ProgramRun anyway = run_termes("simulate " + structure + " " + path + " --warn-probabilities --max-steps 100000");
+    CHECK_THAT(anyway.err, Catch::Contains("simulating anyway"));
+    CHECK_THAT(anyway.out, Catch::StartsWith("run,seed,outcome,steps,trips,wasted_trips\n1,1,"));
+  }
+}
+
+TEST_CASE("a deadlock report names why a robot cannot go on", "[cli][simulate]") {
+  // A single row: the start's only edge has probability 0, so the one robot puts its brick on the
+  // start and then cannot leave it.
+  const Scratch scratch;
+  std::ofstream(scratch.path("row.txt")) << "1S 1 1E\n";
+  std::ofstream(scratch.path("row.json"))
+      << "{\"format\":\"termes-map/1\",\"heights\":[[1,1,1]],\"start\":[0,0],"
+         "\"exits\":[[0,2]],\"edges\":[[0,0,0,1],[0,1,0,2]],"
+         "\"probabilities\":[[0,0,0,1,0],[0,1,0,2,1]]}";
+  const ProgramRun run = run_termes("simulate " + scratch.path("row.txt") + " " +
+                                    scratch.path("row.json") + " --robots 1 --warn-probabilities");
+  CHECK(run.status == 1);
+  CHECK_THAT(run.out, Catch::Contains("1,1,deadlock,"));
+  CHECK_THAT(run.err, Catch::Contains("robot 1 at (0,0) (height 1); may go nowhere; not to (0,1) "
+                                      "(its transition probability is 0)"));
 }
 
 TEST_CASE("optimize and simulate refuse bad input with exit 2", "[cli][optimize][simulate]") {
@@ -114,11 +217,11 @@ TEST_CASE("optimize and simulate refuse bad input with exit 2", "[cli][optimize]
     const ProgramRun bad_json = run_termes(std::string(command) + " " + scratch.path("s.txt") +
                                            " " + scratch.path("bad.json"));
     CHECK(bad_json.status == 2);
-    CHECK_THAT(bad_json.output, Catch::Contains(scratch.path("bad.json") + ":2:"));
+    CHECK_THAT(bad_json.err, Catch::Contains(scratch.path("bad.json") + ":2:"));
     const ProgramRun missing = run_termes(std::string(command) + " " + scratch.path("none.txt") +
                                           " " + scratch.path("m.json"));
     CHECK(missing.status == 2);
-    CHECK_THAT(missing.output, Catch::Contains(scratch.path("none.txt")));
+    CHECK_THAT(missing.err, Catch::Contains(scratch.path("none.txt")));
   }
   // optimize needs a valid map: here (0,1) has inputs from west and east (Property 2).
   std::ofstream(scratch.path("flat.txt")) << "1S 1 1\n1 1 1\n1 1 1E\n";
@@ -130,9 +233,9 @@ TEST_CASE("optimize and simulate refuse bad input with exit 2", "[cli][optimize]
   const ProgramRun invalid =
       run_termes("optimize " + scratch.path("flat.txt") + " " + scratch.path("opposing.json"));
   CHECK(invalid.status == 2);
-  CHECK_THAT(invalid.output, Catch::Contains("not a valid map"));
+  CHECK_THAT(invalid.err, Catch::Contains("not a valid map"));
   const ProgramRun bad_bound = run_termes("optimize " + scratch.path("s.txt") + " " +
                                           scratch.path("m.json") + " --min-probability 0.9");
   CHECK(bad_bound.status == 2);
-  CHECK_THAT(bad_bound.output, Catch::Contains("minimum transition probability"));
+  CHECK_THAT(bad_bound.err, Catch::Contains("minimum transition probability"));
 }

@@ -10,6 +10,7 @@
 
 #include "fuzz_support.hpp"
 #include "termes/map_json.hpp"
+#include "termes/probability_check.hpp"
 #include "termes/render.hpp"
 #include "termes/structure_format.hpp"
 #include "termes/validator.hpp"
@@ -24,17 +25,16 @@ const Structure& fixed_structure() {
   return s;
 }
 
-// The same edges (conflicts included) and the same probabilities on the edges that the writer
-// writes them for (directed traversable ones).
+// The same edges (conflicts included) and the same probabilities, given on the same edges.
 bool same_map(const Structure& s, const Map& a, const Map& b) {
   bool same = a.rows() == b.rows() && a.cols() == b.cols();
   if (!same) return false;
   for_each_adjacent_pair(s, [&](Index u, Index v) {
     same = same && a.points(u, v) == b.points(u, v) && a.points(v, u) == b.points(v, u) &&
            a.is_conflicting(u, v) == b.is_conflicting(u, v);
-    if (s.traversable(u, v) && a.has_probabilities())
-      same = same && a.probability(u, v) == b.probability(u, v) &&
-             a.probability(v, u) == b.probability(v, u);
+    same = same && a.has_probability(u, v) == b.has_probability(u, v) &&
+           a.has_probability(v, u) == b.has_probability(v, u) &&
+           a.probability(u, v) == b.probability(u, v) && a.probability(v, u) == b.probability(v, u);
   });
   return same;
 }
@@ -76,6 +76,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)report.summary();
   (void)report.lines(3);
   fuzz::require(report.valid() == (report.total() == 0), "report.valid() disagrees with its counts");
+  // `termes validate` and `termes simulate` check the probabilities of every map they read.
+  const ProbabilityReport probabilities = check_probabilities(s, file.map);
+  (void)probabilities.summary();
+  fuzz::require(probabilities.has_probabilities == file.map.has_probabilities(),
+                "check_probabilities disagrees with the map about having probabilities");
+  fuzz::require(probabilities.ok() == probabilities.lines().empty(),
+                "check_probabilities lists problems it did not count, or the other way round");
 
   if (s.cell_count() <= 4096) {
     RenderOptions options;

@@ -51,12 +51,17 @@ TEST_CASE("the contract's example map is read", "[json]") {
 TEST_CASE("write_map_json and parse_map_json round-trip maps and probabilities", "[json]") {
   const GeneratedStructure g = generate(Family::random_buildable, {9, 4, 7});
   Map map = *g.witness;
+  // Every third traversable edge without a probability, and steep edges with one: a file says
+  // which edges have one, and reading it again says the same (Map::operator== compares both).
+  std::size_t pairs = 0, steep = 0;
   for_each_adjacent_pair(g.structure, [&](Index a, Index b) {
-    if (g.structure.traversable(a, b)) {
-      if (map.points(a, b)) map.set_probability(a, b, 0.25);
-      else map.set_probability(b, a, 0.75);
-    }
+    const bool traversable = g.structure.traversable(a, b);
+    steep += !traversable;
+    if (++pairs % 3 == 0 && traversable) return;
+    if (map.points(a, b)) map.set_probability(a, b, traversable ? 0.25 : 0.5);
+    else map.set_probability(b, a, traversable ? 0.75 : 0.5);
   });
+  REQUIRE(steep > 0);
   const std::string text = format_map_json(g.structure, map, {{"compiler", "test"}, {"nodes", 3}});
   const MapFile back = parse_map_json(text, "x.json");
   CHECK(back.structure == g.structure);

@@ -8,6 +8,7 @@
 
 #include "termes/generators.hpp"
 #include "termes/probabilities.hpp"
+#include "termes/probability_check.hpp"
 #include "termes/random.hpp"
 #include "termes/structure_format.hpp"
 
@@ -211,4 +212,39 @@ TEST_CASE("the height-aware objective equalises visits per needed brick", "[prob
   const VisitingObjective partly(graph, remaining_brick_demand(graph, s, built));
   CHECK(partly.demand()[graph.node_of(s.index(1, 1))] == 0.0);
   CHECK(partly.value(p) == Approx(0.0).margin(1e-15));
+}
+
+TEST_CASE("check_probabilities finds every kind of problem and counts beyond the listed ones",
+          "[probabilities]") {
+  // 3 x 3 flat, every edge east or south: every location but the exit has traversable children.
+  const Structure s = parse_structure("1S 1 1\n1 1 1\n1 1 1E\n", "flat.txt");
+  Map map = east_south(s);
+  CHECK_FALSE(check_probabilities(s, map).has_probabilities);
+  CHECK(check_probabilities(s, map).ok());
+  const TransitionGraph graph(s, map);
+  store_transition_probabilities(graph, uniform_transition_probabilities(graph), map);
+  const ProbabilityReport uniform = check_probabilities(s, map);
+  CHECK(uniform.has_probabilities);
+  CHECK(uniform.ok());
+
+  Map broken = map;
+  broken.set_probability(s.index(0, 0), s.index(0, 1), -0.5);  // only possible in code
+  broken.set_probability(s.index(1, 1), s.index(1, 2), 0.0);   // and (1,1) sums to 0.5
+  broken.set_probability(s.index(2, 0), s.index(2, 1), 0.9);   // its only child
+  ProbabilityCheckOptions options;
+  options.max_listed = 2;
+  const ProbabilityReport report = check_probabilities(s, broken, options);
+  CHECK(report.total() == 4);
+  using Kind = ProbabilityProblemKind;
+  CHECK(report.counts[static_cast<std::size_t>(Kind::not_a_number)] == 1);
+  CHECK(report.counts[static_cast<std::size_t>(Kind::zero)] == 1);
+  CHECK(report.counts[static_cast<std::size_t>(Kind::wrong_sum)] == 2);
+  REQUIRE(report.problems.size() == 2);
+  CHECK(report.lines().front() == "probabilities at (0,0): -0.5 for the edge to (0,1) is not a probability");
+  CHECK(report.problems[1].location == Cell{1, 1});
+  CHECK(report.summary() == "probabilities: 4 problems (1 not a probability, 1 zero, 2 wrong sum)");
+  // A sum within the tolerance is fine.
+  Map close = map;
+  close.set_probability(s.index(2, 0), s.index(2, 1), 1.0 - 1e-9);
+  CHECK(check_probabilities(s, close).ok());
 }

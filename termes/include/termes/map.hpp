@@ -15,8 +15,8 @@ namespace termes {
 // `conflicting` records that both directions were given (a property 0 violation).
 enum class EdgeState : std::uint8_t { unset = 0, forward = 1, backward = 2, conflicting = 3 };
 
-// Memory: one byte per cell (two 2-bit edge states); 16 more bytes per cell once probabilities
-// are attached.
+// Memory: one byte per cell (two 2-bit edge states); 16 more bytes and 2 bits per cell once
+// probabilities are attached.
 class Map {
  public:
   Map() = default;
@@ -57,8 +57,14 @@ class Map {
   bool has_probabilities() const { return !probabilities_.empty(); }
   // Probability of the edge from `from` to neighbour `to` (0 if unset or pointing the other way).
   double probability(Index from, Index to) const;
+  // Whether a probability was set for the edge from `from` to neighbour `to` and the edge points
+  // that way: a map file may leave some out (check_probabilities reports them as missing).
+  bool has_probability(Index from, Index to) const;
   void set_probability(Index from, Index to, double p);
-  void clear_probabilities() { probabilities_.clear(); }
+  void clear_probabilities() {
+    probabilities_.clear();
+    probability_given_.clear();
+  }
 
   friend bool operator==(const Map&, const Map&) = default;
 
@@ -78,6 +84,7 @@ class Map {
   std::uint32_t cols_ = 0;
   std::vector<std::uint8_t> bits_;
   std::vector<double> probabilities_;  // 2 per cell, same slots as the edges
+  std::vector<bool> probability_given_;  // the same slots: set by set_probability
 };
 
 // Calls f(a, b) once for every pair of 4-adjacent locations, a west of / north of b, in row-major
