@@ -41,6 +41,19 @@ done
 measure random-1000 "$termes" render "$work/random-1000.txt" --compiler bfd0 \
   --time-limit "$limit" --quiet
 measure random-2000 "$termes" optimize "$work/random-2000.txt" "$work/witness-2000.json" \
-  --method gradient --time-limit "$limit" --quiet
+  --method gradient --time-limit "$limit" --quiet --output "$work/optimised.json"
+# Reading and writing 4 x 10^6 locations take about 3 s each, more than a 2 s limit: the same
+# command with five times the limit shows the limit holding once there is time to optimise.
+long_limit=$(echo "$limit * 5" | bc)
+measure_with_limit() {  # like measure, with another limit
+  local saved=$limit
+  limit=$1
+  shift
+  measure "$@"
+  limit=$saved
+}
+measure_with_limit "$long_limit" random-2000 "$termes" optimize "$work/random-2000.txt" \
+  "$work/witness-2000.json" --method gradient --time-limit "$long_limit" --quiet \
+  --output "$work/optimised.json"
 measure random-1000 "$termes" simulate "$work/random-1000.txt" "$work/witness.json" \
   --time-limit "$limit" --quiet

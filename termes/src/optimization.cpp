@@ -226,9 +226,18 @@ MethodOutcome run_projected_gradient(const VisitingObjective& objective,
   std::vector<double> gradient(edges), visiting(graph.node_count());
   std::vector<double> candidate_gradient(edges), candidate_visiting(graph.node_count());
   TransitionProbabilities candidate(edges);
+  double evaluation_seconds = clock.seconds();
   double value = objective.value_and_gradient(p, gradient, visiting);
+  evaluation_seconds = clock.seconds() - evaluation_seconds;
   const double initial_value = value;
   outcome.evaluations = 1;
+  // One evaluation takes about 0.4 s at 4 x 10^6 locations, and a line search may need many:
+  // one is started only if it can end before the limit, judged by the last one (the last
+  // accepted point is kept).
+  const auto time_for_an_evaluation = [&] {
+    return options.time_limit_seconds <= 0 ||
+           clock.seconds() + evaluation_seconds < options.time_limit_seconds;
+  };
   constexpr double sufficient_decrease = 1e-4;
   constexpr int patience = 5;  // consecutive tiny improvements before declaring convergence
   double step = 1.0;
@@ -238,7 +247,7 @@ MethodOutcome run_projected_gradient(const VisitingObjective& objective,
       outcome.stop_reason = "iteration limit";
       break;
     }
-    if (options.time_limit_seconds > 0 && clock.seconds() >= options.time_limit_seconds) {
+    if (!time_for_an_evaluation()) {
       outcome.stop_reason = "time limit";
       break;
     }
@@ -246,9 +255,7 @@ MethodOutcome run_projected_gradient(const VisitingObjective& objective,
     bool out_of_time = false;
     double candidate_value = value;
     while (step > 1e-30) {
-      // One evaluation takes about 0.5 s at 4 x 10^6 locations, and a line search may need
-      // many: the limit is looked at before each (the last accepted point is kept).
-      if (options.time_limit_seconds > 0 && clock.seconds() >= options.time_limit_seconds) {
+      if (!time_for_an_evaluation()) {
         out_of_time = true;
         break;
       }
@@ -262,8 +269,10 @@ MethodOutcome run_projected_gradient(const VisitingObjective& objective,
       }
       double predicted = 0;  // g . (candidate - p) <= 0
       for (std::size_t e = 0; e < edges; ++e) predicted += gradient[e] * (candidate[e] - p[e]);
+      const double evaluation_start = clock.seconds();
       candidate_value =
           objective.value_and_gradient(candidate, candidate_gradient, candidate_visiting);
+      evaluation_seconds = clock.seconds() - evaluation_start;
       ++outcome.evaluations;
       if (predicted < 0 && candidate_value <= value + sufficient_decrease * predicted) {
         accepted = true;

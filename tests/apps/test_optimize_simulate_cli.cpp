@@ -73,6 +73,29 @@ TEST_CASE("termes optimize writes a valid map with feasible probabilities", "[cl
   }
 }
 
+TEST_CASE("optimize's time limit covers reading and writing", "[cli][optimize][limits]") {
+  const Scratch scratch;
+  // Reading alone takes longer than a microsecond: nothing is optimised or written.
+  const ProgramRun none = run_termes("optimize " + scratch.path("s.txt") + " " +
+                                     scratch.path("m.json") + " --time-limit 0.000001 --output " +
+                                     scratch.path("late.json"));
+  CHECK(none.status == 11);
+  CHECK_THAT(none.err, Catch::Contains("leaves no time to optimise"));
+  CHECK_THAT(none.err, Catch::Contains("nothing written"));
+  CHECK_FALSE(fs::exists(scratch.path("late.json")));
+  // A missing output folder is reported before any work.
+  const ProgramRun nowhere = run_termes("optimize " + scratch.path("s.txt") + " " +
+                                        scratch.path("m.json") + " --output " +
+                                        scratch.path("no-such-folder/o.json"));
+  CHECK(nowhere.status == 2);
+  CHECK_THAT(nowhere.err, Catch::Contains("does not exist"));
+  // A limit with room to spare changes nothing.
+  CHECK(run_termes("optimize " + scratch.path("s.txt") + " " + scratch.path("m.json") +
+                   " --time-limit 60 --quiet --output " + scratch.path("o.json"))
+            .status == 0);
+  CHECK(termes::read_map_file(scratch.path("o.json")).map.has_probabilities());
+}
+
 TEST_CASE("termes simulate prints one row per run and the summary", "[cli][simulate]") {
   const Scratch scratch;
   const ProgramRun run = run_termes("simulate " + scratch.path("s.txt") + " " +
