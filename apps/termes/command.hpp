@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "front_end.hpp"
+#include "termes/compiler.hpp"
 #include "termes/structure.hpp"
 
 namespace termes::cli {
@@ -34,6 +35,13 @@ Command add_generate_command(CLI::App& parent);
 Command add_render_command(CLI::App& parent);
 Command add_optimize_command(CLI::App& parent);
 Command add_simulate_command(CLI::App& parent);
+
+// What a compile result's highlighted locations mean, for the legend of a picture.
+inline std::string highlight_meaning(const CompileResult& result) {
+  return result.status == CompileStatus::unbuildable
+             ? "locations whose conditions conflict (why no map exists)"
+             : "locations the compiler could not place (where it got stuck)";
+}
 
 // Writes `text` to the file `path`, or to standard output if `path` is empty or "-".
 // Throws InputError if the file cannot be written.

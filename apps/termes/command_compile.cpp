@@ -160,6 +160,7 @@ Command add_compile_command(CLI::App& parent) {
 
             RenderOptions render;
             render.highlighted = result.highlighted;
+            render.highlight_meaning = highlight_meaning(result);
             if (result.map) render.map = &*result.map;
             if (result.map && options->format == "json") {
               write_output(options->output, format_map_json(structure, *result.map,

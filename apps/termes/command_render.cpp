@@ -1,4 +1,6 @@
 // `termes render STRUCTURE [MAP.json] [--compiler NAME] [--format ascii|svg] [--output FILE]`.
+#include <algorithm>
+#include <chrono>
 #include <iostream>
 
 #include "bfd/registry.hpp"
@@ -42,7 +44,8 @@ Command add_render_command(CLI::App& parent) {
       ->capture_default_str();
   app->add_option("--output", options->output, "write here instead of standard output");
   app->add_option("--time-limit", options->time_limit,
-                  "with --compiler: seconds for the compiler; 0 means no limit")
+                  "with --compiler: seconds for the whole command, reading and drawing included; 0 "
+                  "means no limit")
       ->check(front_end::non_negative_number())
       ->capture_default_str();
   app->add_option("--memory-limit", options->memory_limit_mb,
@@ -56,11 +59,16 @@ Command add_render_command(CLI::App& parent) {
       "found); 1 drawn, but the map is not valid; 10 drawn, and the compiler proved the "
       "structure unbuildable; 11 drawn, and the compiler was undecided; 2 bad input.");
   return {app, [options] {
+            const auto started = std::chrono::steady_clock::now();
             check_output_path(options->output);
             options->input.quiet = options->quiet;
             if (options->compiler.empty() && (options->time_limit > 0 || options->memory_limit_mb > 0))
               throw std::invalid_argument("--time-limit and --memory-limit apply to --compiler");
             const Structure structure = read_structure(options->structure_path, options->input);
+            // Drawing the structure takes about as long as reading it did (0.25 s against 0.3 s
+            // at 10^6 locations): the compiler's limit keeps that back.
+            const double reading_seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             std::optional<MapFile> map_file;
             RenderOptions render;
             if (!options->map_path.empty()) {
@@ -71,13 +79,19 @@ Command add_render_command(CLI::App& parent) {
             std::optional<CompileResult> compiled;
             if (!options->compiler.empty()) {
               CompileOptions compile;
-              compile.time_limit_seconds = options->time_limit;
+              if (options->time_limit > 0)
+                compile.time_limit_seconds = std::max(
+                    1e-3, options->time_limit - reading_seconds -
+                              std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                            started)
+                                  .count());
               compile.memory_limit_kb = options->memory_limit_mb * 1024;
               limit_address_space(options->memory_limit_mb);
               compiled = run_compiler(*builtin_compilers().find(options->compiler), structure,
                                       compile);
               if (compiled->map) render.map = &*compiled->map;
               render.highlighted = compiled->highlighted;
+              render.highlight_meaning = highlight_meaning(*compiled);
               if (!options->quiet) {
                 std::cerr << options->compiler << ": " << to_string(compiled->status) << '\n';
                 if (!compiled->reason.empty()) std::cerr << compiled->reason << '\n';

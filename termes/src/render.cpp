@@ -99,16 +99,97 @@ std::string render_ascii(const Structure& s, const RenderOptions& options) {
   return out;
 }
 
+namespace {
+
+// One line of the SVG legend: a sample of how something is drawn, and what it means.
+struct LegendEntry {
+  std::string sample;  // SVG drawn in a 16 x 12 box at the origin
+  std::string label;
+};
+
+// Text widths are not known without a font; sans-serif averages about 0.6 em per character.
+int text_width(std::string_view text, int font_size) {
+  return static_cast<int>(static_cast<double>(text.size()) * font_size * 0.6) + 1;
+}
+
+std::string cell_sample(const char* fill, const char* stroke, int stroke_width) {
+  return fmt::format(
+      "<rect x=\"2\" y=\"0\" width=\"12\" height=\"12\" fill=\"{}\" stroke=\"{}\" "
+      "stroke-width=\"{}\"/>",
+      fill, stroke, stroke_width);
+}
+
+std::string line_sample(const char* stroke, double width, const char* dashes, const char* marker) {
+  return fmt::format(
+      "<line x1=\"0\" y1=\"6\" x2=\"15\" y2=\"6\" stroke=\"{}\" stroke-width=\"{}\"{}{}/>",
+      stroke, width, *dashes ? fmt::format(" stroke-dasharray=\"{}\"", dashes) : "",
+      *marker ? fmt::format(" marker-end=\"url(#{})\"", marker) : "");
+}
+
+}  // namespace
+
 std::string render_svg(const Structure& s, const RenderOptions& options) {
   const auto highlighted = as_set(options.highlighted);
   constexpr int cell = 36;
   constexpr int margin = 12;
-  const int title_height = options.title.empty() ? 0 : 24;
-  const int width = static_cast<int>(s.cols()) * cell + 2 * margin;
-  const int height = static_cast<int>(s.rows()) * cell + 2 * margin + title_height + 20;
+  constexpr int legend_line = 16;
   Height lowest = ~Height{0}, highest = 0;
   for (const Height h : s.heights())
     if (h != 0) lowest = std::min(lowest, h), highest = std::max(highest, h);
+  const auto grey_of = [&](Height h) {  // low locations light, high ones dark
+    const double t = highest == lowest ? 0.3 : double(h - lowest) / (highest - lowest);
+    return static_cast<int>(235 - t * 165);
+  };
+
+  // What the drawing uses, so that the legend names every colour in it and nothing else.
+  bool any_steep = false, any_undirected = false, any_directed = false;
+  for_each_adjacent_pair(s, [&](Index a, Index b) {
+    any_steep |= !s.traversable(a, b);
+    if (options.map) {
+      const bool directed = options.map->is_directed(a, b);
+      any_directed |= directed;
+      any_undirected |= !directed;
+    }
+  });
+  std::vector<LegendEntry> legend;
+  legend.push_back({cell_sample("rgb(200,200,200)", "#1e8449", 3), "S: the start"});
+  legend.push_back({cell_sample("rgb(200,200,200)", "#c0392b", 3), "E: an exit"});
+  if (!highlighted.empty())
+    legend.push_back({cell_sample("rgb(200,200,200)", "#e67e22", 3),
+                      options.highlight_meaning.empty() ? std::string("highlighted")
+                                                        : options.highlight_meaning});
+  if (lowest <= highest) {
+    const int light = grey_of(lowest), dark = grey_of(highest);
+    legend.push_back(
+        {fmt::format("<rect x=\"0\" y=\"0\" width=\"8\" height=\"12\" fill=\"rgb({0},{0},{0})\"/>"
+                     "<rect x=\"8\" y=\"0\" width=\"8\" height=\"12\" fill=\"rgb({1},{1},{1})\"/>",
+                     light, dark),
+         lowest == highest ? fmt::format("grey: height {} (the number in each cell)", lowest)
+                           : fmt::format("light to dark grey: height {} to {} (the number in "
+                                         "each cell)",
+                                         lowest, highest)});
+  }
+  if (options.map) {
+    if (any_directed) legend.push_back({line_sample("#1f4e99", 2, "", "arrow"), "map edge"});
+    if (any_steep && any_directed)
+      legend.push_back({line_sample("#c0392b", 1.2, "3,2", "steep-arrow"),
+                        "map edge too steep to climb (height difference 2 or more)"});
+    if (any_undirected)
+      legend.push_back({line_sample("#e67e22", 2, "", ""),
+                        "edge without exactly one direction (map not valid)"});
+  } else if (any_steep) {
+    legend.push_back({line_sample("#c0392b", 3, "", ""),
+                      "wall: too steep to climb (height difference 2 or more)"});
+  }
+
+  const int title_height = options.title.empty() ? 0 : 24;
+  const int grid_width = static_cast<int>(s.cols()) * cell;
+  int content_width = std::max(grid_width, text_width(options.title, 14));
+  for (const LegendEntry& entry : legend)
+    content_width = std::max(content_width, 22 + text_width(entry.label, 11));
+  const int width = content_width + 2 * margin;
+  const int legend_top = margin + title_height + static_cast<int>(s.rows()) * cell + 8;
+  const int height = legend_top + static_cast<int>(legend.size()) * legend_line + margin;
 
   std::string out = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
@@ -128,9 +209,7 @@ std::string render_svg(const Structure& s, const RenderOptions& options) {
 
   for (Index i = 0; i < s.cell_count(); ++i) {
     if (!s.is_location(i)) continue;
-    // Low locations light, high ones dark.
-    const double t = highest == lowest ? 0.3 : double(s.height(i) - lowest) / (highest - lowest);
-    const int grey = static_cast<int>(235 - t * 165);
+    const int grey = grey_of(s.height(i));
     const char* stroke = s.is_start(i) ? "#1e8449" : s.is_exit(i) ? "#c0392b"
                          : highlighted.count(i) ? "#e67e22" : "#888888";
     const int stroke_width = (s.is_start(i) || s.is_exit(i) || highlighted.count(i)) ? 3 : 1;
@@ -177,11 +256,14 @@ std::string render_svg(const Structure& s, const RenderOptions& options) {
         steep ? "steep" : "step", x1, y1, x2, y2, steep ? "#c0392b" : "#1f4e99", steep ? "1.2" : "2",
         steep ? " stroke-dasharray=\"3,2\"" : "", steep ? "steep-arrow" : "arrow");
   });
-  out += fmt::format(
-      "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#444\">S start (green), E exit (red); "
-      "darker = higher; {}</text>\n</svg>\n",
-      margin, height - 8,
-      options.map ? "dashed red arrows cannot be traversed" : "red walls cannot be traversed");
+  out += "<g class=\"legend\" font-size=\"11\" fill=\"#444\">\n";
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    const int y = legend_top + static_cast<int>(k) * legend_line;
+    out += fmt::format("<g transform=\"translate({},{})\">{}</g><text x=\"{}\" y=\"{}\">{}</text>\n",
+                       margin, y, legend[k].sample, margin + 22, y + 10,
+                       xml_escape(legend[k].label));
+  }
+  out += "</g>\n</svg>\n";
   return out;
 }
 

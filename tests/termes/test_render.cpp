@@ -1,6 +1,10 @@
 // ASCII and SVG pictures.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <set>
+#include <string>
+
 #include "support/ascii_picture.hpp"
 #include "termes/generators.hpp"
 #include "termes/map_json.hpp"
@@ -65,11 +69,78 @@ TEST_CASE("SVG: one square per location, one arrow per edge, steep arrows dashed
   const std::string svg = render_svg(s, options);
   CHECK_THAT(svg, Catch::StartsWith("<svg xmlns=\"http://www.w3.org/2000/svg\""));
   CHECK_THAT(svg, Catch::EndsWith("</svg>\n"));
-  CHECK(count(svg, "<rect x=") == 6);
-  CHECK(count(svg, "marker-end=") == 7);
-  CHECK(count(svg, "class=\"steep\"") == 1);  // (0,1) -> (0,2) climbs from 1 to 3
+  const std::string grid = svg.substr(0, svg.find("<g class=\"legend\""));
+  CHECK(count(grid, "<rect x=") == 6);
+  CHECK(count(grid, "marker-end=") == 7);
+  CHECK(count(grid, "class=\"steep\"") == 1);  // (0,1) -> (0,2) climbs from 1 to 3
   CHECK_THAT(svg, Catch::Contains("a &lt;small&gt; &amp; test"));
   const std::string plain = render_svg(s);
-  CHECK(count(plain, "marker-end=") == 0);
-  CHECK(count(plain, "class=\"wall\"") == 1);
+  const std::string plain_grid = plain.substr(0, plain.find("<g class=\"legend\""));
+  CHECK(count(plain_grid, "marker-end=") == 0);
+  CHECK(count(plain_grid, "class=\"wall\"") == 1);
+}
+
+namespace {
+// The colours (stroke="#..." and fill="#...") used in a part of an SVG document.
+std::set<std::string> colours(const std::string& svg) {
+  std::set<std::string> found;
+  for (const std::string attribute : {"stroke=\"#", "fill=\"#"})
+    for (std::size_t at = svg.find(attribute); at != std::string::npos;
+         at = svg.find(attribute, at + 1))
+      found.insert(svg.substr(at + attribute.size() - 1, 7));
+  return found;
+}
+// The number in width="N" of the <svg> element.
+int svg_width(const std::string& svg) {
+  const std::size_t at = svg.find("width=\"") + 7;
+  return std::stoi(svg.substr(at, svg.find('"', at) - at));
+}
+}  // namespace
+
+TEST_CASE("SVG: the legend names every colour of the drawing and fits a narrow structure",
+          "[render]") {
+  // One column: the grid is 36 pixels wide, the legend's lines much wider.
+  const auto [s, map] = parse_picture(R"(
+    1S
+    v
+    3
+    ^
+    1
+    v
+    1E)");
+  Map undirected = map;
+  undirected.reset_edge(s.index(2, 0), s.index(3, 0));
+  for (const Map* drawn : std::initializer_list<const Map*>{nullptr, &map, &undirected}) {
+    RenderOptions options;
+    options.map = drawn;
+    options.highlighted = {s.index(1, 0)};
+    options.highlight_meaning = "where it got stuck";
+    const std::string svg = render_svg(s, options);
+    const std::size_t legend_at = svg.find("<g class=\"legend\"");
+    REQUIRE(legend_at != std::string::npos);
+    // The drawing: after the arrowheads' definitions, before the legend.
+    const std::size_t drawing_at = svg.find("</defs>");
+    const std::string grid = svg.substr(drawing_at, legend_at - drawing_at);
+    const std::string legend = svg.substr(legend_at);
+    // #888888 is the thin frame of ordinary cells, which needs no explaining.
+    for (const std::string& colour : colours(grid)) {
+      INFO(colour);
+      if (colour != "#888888") CHECK(colours(legend).count(colour) == 1);
+    }
+    CHECK_THAT(legend, Catch::Contains("where it got stuck"));
+    CHECK_THAT(legend, Catch::Contains("height 1 to 3"));
+    CHECK_THAT(legend, Catch::Contains(drawn ? "map edge too steep" : "wall: too steep"));
+    if (drawn == &undirected) CHECK_THAT(legend, Catch::Contains("without exactly one direction"));
+    else CHECK_THAT(legend, !Catch::Contains("without exactly one direction"));
+    // Every legend line fits: 12 px margins, a 22 px sample, about 0.6 em per character of
+    // 11 px text.
+    std::size_t longest = 0;
+    for (std::size_t at = legend.find("<text"); at != std::string::npos;
+         at = legend.find("<text", at + 1)) {
+      const std::size_t begin = legend.find('>', at) + 1;
+      longest = std::max(longest, legend.find("</text>", begin) - begin);
+    }
+    CHECK(svg_width(svg) >= 2 * 12 + 22 + static_cast<int>(longest * 11 * 6 / 10));
+    CHECK(svg_width(svg) > 36 + 2 * 12);
+  }
 }

@@ -13,6 +13,7 @@ namespace termes {
 struct RenderOptions {
   const Map* map = nullptr;          // draw this map's arrows (none: the structure alone)
   std::vector<Index> highlighted;    // cells to mark, e.g. where a compiler got stuck
+  std::string highlight_meaning;     // what the marks mean, for the SVG legend ("highlighted")
   std::string title;                 // SVG title / first ASCII line, if not empty
 };
 
@@ -22,7 +23,8 @@ struct RenderOptions {
 // direction, '!' one given both ways. Without a map, steep edges are drawn as walls ('|', '---').
 std::string render_ascii(const Structure& structure, const RenderOptions& options = {});
 
-// A standalone SVG document.
+// A standalone SVG document, with a legend below the grid that names every colour the drawing
+// uses (and is as wide as it needs, however narrow the structure).
 std::string render_svg(const Structure& structure, const RenderOptions& options = {});
 
 // Text made safe for XML/SVG: & < > " escaped.
