@@ -119,7 +119,9 @@ TEST_CASE("termes render: ASCII and SVG, with a validation line for a map", "[cl
 TEST_CASE("termes render --compiler draws where breadth-first disassembly got stuck", "[cli]") {
   const auto run = run_program(termes_cli + " render " + examples + "developers.txt --compiler bfd-planar");
   CHECK(run.status == 11);  // drawn, and the compiler was undecided
-  CHECK_THAT(run.out, Catch::Contains("*"));
+  // The picture README.md shows: the cells BFD could not remove are starred.
+  CHECK(run.out ==
+        "1    1S   2*   2E\n\n1    1  | 3*   3\n         ---\n1    1    1  | 3\n\n2    1    1    2\n");
   CHECK_THAT(run.err, Catch::Contains("bfd-planar: undecided"));
   const auto exact = run_program(termes_cli + " render " + examples + "developers.txt --compiler exact");
   CHECK(exact.status == 0);
