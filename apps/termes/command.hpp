@@ -43,6 +43,10 @@ inline std::string highlight_meaning(const CompileResult& result) {
              : "locations the compiler could not place (where it got stuck)";
 }
 
+// Before an SVG is drawn: a warning on standard error (unless `quiet`) when it will be large,
+// since viewers struggle with SVGs of tens of megabytes.
+void warn_if_large_svg(const Structure& structure, bool with_map, bool quiet);
+
 // Writes `text` to the file `path`, or to standard output if `path` is empty or "-".
 // Throws InputError if the file cannot be written.
 void write_output(const std::string& path, const std::string& text);

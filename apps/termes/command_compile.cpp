@@ -115,6 +115,7 @@ Command add_compile_command(CLI::App& parent) {
             const Structure structure = read_structure(options->structure_path, options->input);
             if (const std::string problem = structure_problem(structure); !problem.empty())
               throw InputError(options->structure_path, 1, 1, problem);
+            if (options->format == "svg") warn_if_large_svg(structure, true, options->quiet);
             const Compiler& compiler = *builtin_compilers().find(options->compiler);
             if (!compiler.takes_search_orderings() &&
                 (!options->variable_ordering.empty() || !options->value_ordering.empty()))

@@ -76,6 +76,9 @@ Command add_render_command(CLI::App& parent) {
               require_same_structure(*map_file, structure, options->map_path);
               render.map = &map_file->map;
             }
+            if (options->format == "svg")
+              warn_if_large_svg(structure, render.map || !options->compiler.empty(),
+                                options->quiet);
             std::optional<CompileResult> compiled;
             if (!options->compiler.empty()) {
               CompileOptions compile;

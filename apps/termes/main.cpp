@@ -20,6 +20,18 @@
 
 namespace termes::cli {
 
+void warn_if_large_svg(const Structure& structure, bool with_map, bool quiet) {
+  // Measured on 100 x 100 random-buildable: 430 bytes per location with the map's arrows, 200
+  // without.
+  constexpr double warn_above_bytes = 20e6;
+  const double bytes = static_cast<double>(structure.location_count()) * (with_map ? 430 : 200);
+  if (quiet || bytes <= warn_above_bytes) return;
+  std::cerr << fmt::format(
+      "warning: the SVG of {} x {} cells will be about {:.0f} MB, more than most viewers "
+      "draw comfortably; --format ascii is about 20 times smaller\n",
+      structure.rows(), structure.cols(), bytes / 1e6);
+}
+
 void write_output(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;

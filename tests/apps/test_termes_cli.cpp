@@ -1,6 +1,8 @@
 // `termes validate | render | generate | compile` as a user runs them: exit statuses, messages.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "support/run_program.hpp"
 #include "termes/structure_format.hpp"
 
@@ -231,4 +233,25 @@ TEST_CASE("termes compile: an unbuildable structure without a certificate names 
   CHECK_THAT(run.err, Catch::Contains("cannot be ordered together"));
   CHECK_THAT(run.err, Catch::Contains("proved minimal"));
   CHECK_THAT(run.out, Catch::Contains("4*"));  // the set is drawn
+}
+
+TEST_CASE("a very large SVG is announced before it is drawn", "[cli][robustness]") {
+  const std::string dir = termes::testing::temporary_directory();
+  // 400 x 400 flat: about 30 MB of SVG; 100 x 100: about 2 MB, no warning.
+  for (const int size : {100, 400}) {
+    INFO(size);
+    const std::string structure = dir + "/flat" + std::to_string(size) + ".txt";
+    REQUIRE(run_program(termes_cli + " generate flat --size " + std::to_string(size) +
+                        " --output " + structure)
+                .status == 0);
+    const auto run = run_program(termes_cli + " render " + structure + " --format svg --output " +
+                                 dir + "/out.svg");
+    CHECK(run.status == 0);
+    if (size == 400) CHECK_THAT(run.err, Catch::Contains("warning: the SVG of 400 x 400 cells will be about"));
+    else CHECK(run.err.empty());
+    const auto quiet = run_program(termes_cli + " render " + structure +
+                                   " --format svg --quiet --output " + dir + "/out.svg");
+    CHECK(quiet.err.empty());
+  }
+  std::filesystem::remove_all(dir);
 }
