@@ -86,8 +86,9 @@ Command add_compile_command(CLI::App& parent) {
       ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app->add_option("--seed", options->seed,
-                  "seed for the randomised choices of the compilers that make some (today: "
-                  "none of the registered ones; kept for reproducible experiments)")
+                  "seed of the SAT solver's random choices (sat, and exact when it gets to "
+                  "its SAT phase; the other compilers make none): another seed, another search "
+                  "and perhaps another map")
       ->check(front_end::whole_number(0, std::numeric_limits<std::uint64_t>::max()))
       ->capture_default_str();
   app->add_option("--variable-ordering", options->variable_ordering,

@@ -184,6 +184,9 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   SatSolver solver(&clock);
   solver.configure(parameter(options, "configuration", "default",
                              {"default", "plain", "sat", "unsat"}));
+  // The seed of CaDiCaL's random choices (its random walks when it rephases): seed S is
+  // CaDiCaL's seed S - 1, so that the default seed 1 is CaDiCaL's own default 0.
+  solver.set_option("seed", static_cast<int>((options.seed - 1) % (std::uint64_t{1} << 31)));
   apply_cadical_options(solver, parameter(options, "cadical", "", {}));
   solver.reserve(encoding.variable_count());
   if (!encoding.write(solver, &clock)) {

@@ -4,6 +4,8 @@
 // every orientation.
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include <fmt/format.h>
 
 #include "bfd/registry.hpp"
@@ -151,6 +153,30 @@ TEST_CASE("sat decides terrain with holes and cliffs, both ways", "[sat][terrain
   }
   CHECK(maps > 0);
   CHECK(unbuildable > 0);
+}
+
+TEST_CASE("the compile seed reaches the SAT solver, and the verdict does not depend on it",
+          "[sat][terrain]") {
+  // Terrain 40 x 40, holes 0.02, seed 27: unbuildable, and about 21,500 conflicts to prove it,
+  // enough for CaDiCaL's random walks (seeded by CompileOptions::seed) to change the search.
+  GeneratorOptions generator;
+  generator.size = 40;
+  generator.seed = 27;
+  generator.holes = 0.02;
+  const Structure s = generate(Family::terrain, generator).structure;
+  std::set<std::uint64_t> conflict_counts;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    INFO(seed);
+    CompileOptions options;
+    options.explanation_seconds = 0;
+    options.seed = seed;
+    const CompileResult r = run_compiler(sat(), s, options);
+    CHECK(r.status == CompileStatus::unbuildable);
+    conflict_counts.insert(r.statistics.nodes);
+    // The same seed, the same search.
+    CHECK(run_compiler(sat(), s, options).statistics.nodes == r.statistics.nodes);
+  }
+  CHECK(conflict_counts.size() > 1);
 }
 
 TEST_CASE("sat stops at its limits with undecided", "[sat]") {

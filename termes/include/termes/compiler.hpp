@@ -40,7 +40,7 @@ struct CompileOptions {
   // "undecided: memory limit" (0: no limit). Checked where the compiler looks at the clock.
   std::uint64_t memory_limit_kb = 0;
   std::uint64_t node_limit = 0;   // 0: no limit (search nodes of search-based compilers)
-  std::uint64_t seed = 1;         // for randomised choices (tie-breaks, restarts)
+  std::uint64_t seed = 1;         // for randomised choices (the SAT solver's random walks)
   // Compiler-specific ordering names (see each compiler's documentation); empty: its default.
   std::string variable_ordering;
   std::string value_ordering;
