@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "input_deadline.hpp"
 #include "structure_and_map_input.hpp"
 #include "termes/input_error.hpp"
 #include "termes/optimization.hpp"
@@ -88,6 +89,8 @@ Command add_optimize_command(CLI::App& parent) {
             for (const std::string* path :
                  {&options->output, &options->heatmap_before, &options->heatmap_after})
               check_output_path(*path);
+            InputDeadline input_deadline(started, options->time_limit,
+                                         "reading and checking the input", options->quiet);
             const StructureAndMap input =
                 read_structure_and_map(options->structure_path, options->map_path);
             // Writing the map with its probabilities takes about as long as reading it did
@@ -107,6 +110,7 @@ Command add_optimize_command(CLI::App& parent) {
                                              : unit_demand(graph));
             OptimizationOptions optimization;
             optimization.min_probability = options->min_probability;
+            input_deadline.disarm();  // the optimiser looks at the rest of the limit itself
             if (options->time_limit > 0) {
               const int heatmaps =
                   !options->heatmap_before.empty() + !options->heatmap_after.empty();

@@ -11,6 +11,7 @@
 
 #include "command.hpp"
 #include "front_end.hpp"
+#include "input_deadline.hpp"
 #include "structure_and_map_input.hpp"
 #include "termes/probability_check.hpp"
 #include "termes/simulation.hpp"
@@ -119,6 +120,8 @@ Command add_simulate_command(CLI::App& parent) {
   app->add_flag("--quiet", options->quiet, "no progress display and no deadlock reports");
   return {app, [options] {
             const auto started = std::chrono::steady_clock::now();
+            InputDeadline input_deadline(started, options->time_limit,
+                                         "reading and checking the input", options->quiet);
             const StructureAndMap input =
                 read_structure_and_map(options->structure_path, options->map_path);
             const Structure& structure = input.structure;
@@ -128,6 +131,7 @@ Command add_simulate_command(CLI::App& parent) {
               std::cerr << fmt::format("warning: {}: {}; the construction may deadlock\n",
                                        options->map_path, report.summary());
             check_map_probabilities(*options, structure, map_file.map);
+            input_deadline.disarm();  // the simulation looks at the rest of the limit itself
 
             SimulationOptions simulation;
             simulation.robots = options->robots;

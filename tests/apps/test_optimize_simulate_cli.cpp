@@ -79,8 +79,10 @@ TEST_CASE("optimize's time limit covers reading and writing", "[cli][optimize][l
   const ProgramRun none = run_termes("optimize " + scratch.path("s.txt") + " " +
                                      scratch.path("m.json") + " --time-limit 0.000001 --output " +
                                      scratch.path("late.json"));
+  // Depending on where the limit strikes: while reading ("reached while reading and checking
+  // the input"), or after, when the time to write would not fit ("leaves no time to optimise").
   CHECK(none.status == 11);
-  CHECK_THAT(none.err, Catch::Contains("leaves no time to optimise"));
+  CHECK_THAT(none.err, Catch::Contains("time limit of 1e-06 s"));
   CHECK_THAT(none.err, Catch::Contains("nothing written"));
   CHECK_FALSE(fs::exists(scratch.path("late.json")));
   // A missing output folder is reported before any work.
@@ -125,6 +127,11 @@ TEST_CASE("termes simulate prints one row per run and the summary", "[cli][simul
   CHECK(limited.status == 1);
   CHECK_THAT(limited.out, Catch::Contains("1,1,step-limit,3,"));
   CHECK(limited.err == "steps: no run of 1 completed\n");
+  // The time limit covers reading the input too.
+  const ProgramRun late = run_termes("simulate " + scratch.path("s.txt") + " " +
+                                     scratch.path("m.json") + " --time-limit 0.000001");
+  CHECK(late.status == 11);
+  CHECK(late.out.find("completed") == std::string::npos);
 }
 
 TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate][probabilities]") {
