@@ -92,6 +92,7 @@ class ExactCompiler final : public Compiler {
 
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
     StopCondition clock(options);
+    bool skipped_certificates = false;
     // 1. A certificate that costs nothing: Property 2 at an exit, neighbouring exits.
     if (const auto certificate = check_exits(structure)) return unbuildable(*certificate, "exits");
 
@@ -113,13 +114,25 @@ class ExactCompiler final : public Compiler {
     }
 
     // 3. The full certificates (only now: they cost a few linear passes with Boost.Graph).
-    for (const auto check : {check_connected, check_biconnected, check_forced_opposing_inputs})
-      if (const auto certificate = check(structure)) return unbuildable(*certificate, "certificate");
+    // Boost.Graph cannot be interrupted, and the passes take about 1.8 s at 10^6 locations
+    // (articulation points 0.65 s, two dominator trees 1.15 s; docs/results.md): under a time
+    // limit they run only if twice that is left. Otherwise the solver, which watches the
+    // clock, decides alone; the certificates only explain sooner what it proves too.
+    const double certificate_seconds = 1.8e-6 * static_cast<double>(structure.location_count());
+    if (options.time_limit_seconds <= 0 || clock.remaining_seconds() > 2 * certificate_seconds) {
+      for (const auto check : {check_connected, check_biconnected, check_forced_opposing_inputs})
+        if (const auto certificate = check(structure))
+          return unbuildable(*certificate, "certificate");
+    } else {
+      skipped_certificates = true;
+    }
 
     // 4. The face encoding on CaDiCaL decides the rest, within the limits.
     // What the greedy removed steers the solver's first guesses with phases=hints.
     CompileResult result = compile_with_face_encoding(structure, options, clock, {removed});
     result.statistics.nodes += greedy.statistics.nodes + patient.statistics.nodes;
+    if (skipped_certificates)
+      result.statistics.extra.emplace_back("certificates_skipped_for_time", 1);
     return result;
   }
 };
