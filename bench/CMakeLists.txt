@@ -24,3 +24,7 @@ target_link_libraries(completeness-study PRIVATE termes_bfd CLI11::CLI11 termes_
 # bench/exact_performance.cpp: the exact compiler's targets (issue 6).
 add_executable(exact-performance exact_performance.cpp)
 target_link_libraries(exact-performance PRIVATE termes_bfd CLI11::CLI11 termes_warnings)
+
+# bench/quality: the construction-quality measures against the simulator (docs/results.md).
+add_executable(quality-vs-simulation quality/quality_vs_simulation.cpp)
+target_link_libraries(quality-vs-simulation PRIVATE termes_bfd CLI11::CLI11 termes_warnings)

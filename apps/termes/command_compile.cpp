@@ -12,6 +12,7 @@
 #include "termes/map_csp.hpp"
 #include "termes/map_json.hpp"
 #include "termes/render.hpp"
+#include "termes/construction_quality.hpp"
 #include "termes/structure_format.hpp"
 #include "termes/validator.hpp"
 
@@ -181,6 +182,10 @@ Command add_compile_command(CLI::App& parent) {
                 summary += "; validation: " + validate_map(structure, *result.map).summary();
               std::cerr << summary << '\n';
               if (!result.reason.empty()) std::cerr << result.reason << '\n';
+              // How fast robots would build along this map (docs/simulation.md).
+              if (result.map)
+                std::cerr << describe(assess_construction(structure, *result.map), structure)
+                          << '\n';
             }
             if (options->statistics) {
               std::cerr << fmt::format("seconds: {}\nvalidation_seconds: {}\npeak_rss_kb: {}\n",

@@ -6,6 +6,7 @@
 #include "bfd/registry.hpp"
 #include "command.hpp"
 #include "front_end.hpp"
+#include "termes/construction_quality.hpp"
 #include "termes/map_json.hpp"
 #include "termes/render.hpp"
 #include "termes/structure_format.hpp"
@@ -108,6 +109,9 @@ Command add_render_command(CLI::App& parent) {
               if (!options->quiet) {
                 std::cerr << "validation: " << report.summary() << '\n';
                 for (const std::string& line : report.lines(5)) std::cerr << "  " << line << '\n';
+                if (report.valid())
+                  std::cerr << describe(assess_construction(structure, *render.map), structure)
+                            << '\n';
               }
               if (!report.valid()) return exit_invalid_map;
             }

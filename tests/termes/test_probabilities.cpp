@@ -8,6 +8,7 @@
 
 #include "termes/generators.hpp"
 #include "termes/probabilities.hpp"
+#include "termes/construction_quality.hpp"
 #include "termes/probability_check.hpp"
 #include "termes/random.hpp"
 #include "termes/structure_format.hpp"
@@ -247,4 +248,47 @@ TEST_CASE("check_probabilities finds every kind of problem and counts beyond the
   Map close = map;
   close.set_probability(s.index(2, 0), s.index(2, 1), 1.0 - 1e-9);
   CHECK(check_probabilities(s, close).ok());
+}
+
+TEST_CASE("construction_quality: the bottleneck estimate on a hand-made map", "[probabilities][quality]") {
+  // 2 x 2 flat, start (0,0), exit (1,1), both paths: P = 1, 1/2, 1/2, 1 under uniform choices.
+  const Structure s = parse_structure("1S 1\n1 1E\n", "square.txt");
+  const Map map = east_south(s);
+  const TransitionGraph graph(s, map);
+  const ConstructionQuality q =
+      construction_quality(graph, s, uniform_transition_probabilities(graph), 2);
+  CHECK(q.smallest_visiting == Approx(0.5));
+  CHECK((q.rarest_location == s.index(0, 1) || q.rarest_location == s.index(1, 0)));
+  CHECK(q.expected_trip_length == Approx(3.0));
+  CHECK(q.estimated_trips == Approx(4.0));  // the 4 bricks; h / P is at most 2
+  CHECK(q.estimated_steps == Approx(4.0 * 3.0 / 2));
+  // Forcing every robot east makes (1,0) unreachable: no finite estimate.
+  TransitionProbabilities east(graph.edge_count(), 0.0);
+  for (std::size_t e = 0; e < graph.edge_count(); ++e) {
+    const Index tail = graph.location(graph.edge_tail(e)), head = graph.location(graph.edge_head(e));
+    east[e] = tail == s.index(0, 0) ? (head == s.index(0, 1) ? 1.0 : 0.0) : 1.0;
+  }
+  const ConstructionQuality forced = construction_quality(graph, s, east, 2);
+  CHECK(forced.smallest_visiting == 0);
+  CHECK(forced.rarest_location == s.index(1, 0));
+  CHECK(std::isinf(forced.estimated_steps));
+}
+
+TEST_CASE("assess_construction optimises small structures only, and optimising helps",
+          "[probabilities][quality]") {
+  // Random-buildable 15 x 15 (seed 5, heights 1-3) with its generator's map: the Sec. 8
+  // experiment, where optimised probabilities build about 125 times faster in the simulator.
+  const GeneratedStructure g = generate(Family::random_buildable, {15, 5, 3});
+  const ConstructionAssessment a = assess_construction(g.structure, *g.witness);
+  REQUIRE(a.optimised.has_value());
+  CHECK(a.uniform.smallest_visiting == Approx(std::pow(2.0, -14)).epsilon(1e-6));
+  CHECK(a.optimised->smallest_visiting > 0.05);
+  CHECK(a.optimised_objective < a.uniform_objective / 1000);
+  CHECK(a.optimised->estimated_steps * 50 < a.uniform.estimated_steps);
+  const std::string line = describe(a, g.structure);
+  CHECK_THAT(line, Catch::StartsWith("construction (5 robots): uniform: smallest P_i 6.1e-05 at "));
+  CHECK_THAT(line, Catch::Contains("; optimised (J 1.41 -> "));
+  AssessmentOptions no_optimisation;
+  no_optimisation.optimise_up_to_locations = 100;
+  CHECK_FALSE(assess_construction(g.structure, *g.witness, no_optimisation).optimised);
 }
