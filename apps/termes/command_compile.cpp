@@ -1,5 +1,6 @@
 // `termes compile FILE [--compiler NAME] [--output FILE] [--format json|ascii|svg]
 //                      [--time-limit SECONDS]`: exit 0 map, 10 unbuildable, 11 undecided, 2 bad input.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -32,6 +33,7 @@ struct CompileCommandOptions {
   std::string variable_ordering;
   std::string value_ordering;
   std::vector<std::string> parameters;
+  std::string objective;
   double explain_seconds = 10;
   bool quiet = false;
   bool statistics = false;
@@ -100,6 +102,11 @@ Command add_compile_command(CLI::App& parent) {
                   "value ordering of edge-csp and location-csp: " +
                       join_names(csp_value_ordering_names) +
                       " (default: the first, the paper's; see docs/compilers.md)");
+  app->add_option("--objective", options->objective,
+                  "construction (exact's default: among the maps its fast phases find, the one "
+                  "robots are estimated to build fastest) or any (the first map found: "
+                  "fastest to compile); the same as --set objective=...")
+      ->check(CLI::IsMember({"construction", "any"}));
   app->add_option("--set", options->parameters,
                   "NAME=VALUE: a parameter of the compiler (listed below); may be repeated");
   app->add_option("--explain-seconds", options->explain_seconds,
@@ -140,6 +147,14 @@ Command add_compile_command(CLI::App& parent) {
             compile.value_ordering = options->value_ordering;
             compile.explanation_seconds = options->explain_seconds;
             compile.parameters = front_end::parse_parameters(options->parameters);
+            if (!options->objective.empty()) {
+              const auto known = compiler.parameters();
+              if (std::none_of(known.begin(), known.end(),
+                               [](const auto& p) { return p.first == "objective"; }))
+                throw std::invalid_argument(fmt::format(
+                    "--objective: {} has no choice among maps (only exact has)", compiler.name()));
+              compile.parameters["objective"] = options->objective;
+            }
             const bool show_progress = !options->quiet && stderr_is_terminal();
             if (show_progress)
               compile.progress = [&](const CompileProgress& p) {

@@ -34,6 +34,7 @@ struct Case {
 struct Row {
   std::string structure, compiler, probabilities;
   ConstructionQuality quality;
+  double lower_bound = 0;
   double mean_steps = 0, mean_trips = 0;
   std::uint32_t completed = 0;
 };
@@ -51,6 +52,28 @@ double pearson(const std::vector<double>& x, const std::vector<double>& y) {
   return sxy / std::sqrt(sxx * syy);
 }
 
+// Steps no construction along `map` can beat: one robot enters per step at most, so at least
+// one step per brick; and every brick travels at least the shortest traversable start-to-exit
+// path of the map, while the robots walk at most `robots` locations per step together.
+double steps_lower_bound(const Structure& s, const Map& map, std::uint32_t robots) {
+  std::vector<std::uint32_t> length(s.cell_count(), 0);  // locations on the shortest path to here
+  std::vector<Index> queue{s.start()};
+  length[s.start()] = 1;
+  std::uint32_t shortest = 0;
+  for (std::size_t head = 0; head < queue.size() && shortest == 0; ++head) {
+    const Index v = queue[head];
+    if (s.is_exit(v)) shortest = length[v];
+    for (const Direction d : all_directions) {
+      const Index n = s.neighbour(v, d);
+      if (n == no_index || length[n] != 0 || !map.points(v, n) || !s.traversable(v, n)) continue;
+      length[n] = length[v] + 1;
+      queue.push_back(n);
+    }
+  }
+  const double bricks = static_cast<double>(s.brick_count());
+  return std::max(bricks, bricks * shortest / robots);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,14 +85,15 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Case> cases;
-  for (const std::uint32_t size : {8u, 12u})
-    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+  for (const std::uint32_t size : {8u, 12u, 15u})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed)
       cases.push_back({"random-buildable", {size, seed, 3}});
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    GeneratorOptions o{16, seed, 4};
-    o.holes = 0.05;
-    cases.push_back({"terrain", o});
-  }
+  for (const std::uint32_t size : {16u, 30u})
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      GeneratorOptions o{size, seed, 4};
+      o.holes = 0.05;
+      cases.push_back({"terrain", o});  // unbuildable ones have no map and drop out
+    }
   cases.push_back({"flat", {10, 1, 1}});
 
   std::vector<Row> rows;
@@ -77,16 +101,29 @@ int main(int argc, char** argv) {
     const GeneratedStructure g = generate(*family_from_string(c.family), c.options);
     const Structure& s = g.structure;
     const std::string name = fmt::format("{}-{}-s{}", c.family, c.options.size, c.options.seed);
+    // Every distinct map, named by all the compilers (and options) that return it, e.g.
+    // "exact=location-csp"; "exact-any" is exact with --set objective=any (today's fast path).
     std::vector<std::pair<std::string, Map>> maps;
+    const auto add_map = [&](const std::string& label, const Map& map) {
+      for (auto& [labels, known] : maps)
+        if (known == map) {
+          labels += "=" + label;
+          return;
+        }
+      maps.emplace_back(label, map);
+    };
     for (const Compiler* compiler : builtin_compilers().compilers()) {
       CompileOptions options;
       options.time_limit_seconds = 10;
       const CompileResult result = run_compiler(*compiler, s, options);
-      if (!result.map) continue;
-      const bool seen = std::any_of(maps.begin(), maps.end(),
-                                    [&](const auto& m) { return m.second == *result.map; });
-      if (!seen) maps.emplace_back(std::string(compiler->name()), *result.map);
+      if (result.map) add_map(std::string(compiler->name()), *result.map);
+      if (compiler->name() == "exact") {
+        options.parameters["objective"] = "any";
+        const CompileResult any = run_compiler(*compiler, s, options);
+        if (any.map) add_map("exact-any", *any.map);
+      }
     }
+    if (g.witness) add_map("witness", *g.witness);
     for (const auto& [compiler, map] : maps) {
       const TransitionGraph graph(s, map);
       const TransitionProbabilities uniform = uniform_transition_probabilities(graph);
@@ -99,7 +136,8 @@ int main(int argc, char** argv) {
       for (const auto& [label, transition] :
            {std::pair<std::string, const TransitionProbabilities&>{"uniform", uniform},
             std::pair<std::string, const TransitionProbabilities&>{"optimised", optimised}}) {
-        Row row{name, compiler, label, construction_quality(graph, s, transition, robots)};
+        Row row{name, compiler, label, construction_quality(graph, s, transition, robots),
+                steps_lower_bound(s, map, robots)};
         Map with = map;
         store_transition_probabilities(graph, transition, with);
         double steps = 0, trips = 0;
@@ -125,13 +163,46 @@ int main(int argc, char** argv) {
   }
 
   std::ofstream csv(csv_path);
-  csv << "structure,compiler,probabilities,smallest_visiting,trip_length,estimated_trips,"
-         "estimated_steps,simulated_trips,simulated_steps,runs\n";
+  csv << "structure,compilers,probabilities,smallest_visiting,trip_length,estimated_trips,"
+         "estimated_steps,simulated_trips,simulated_steps,runs,steps_lower_bound\n";
   for (const Row& r : rows)
-    csv << fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", r.structure,
-                       r.compiler, r.probabilities, r.quality.smallest_visiting,
+    csv << fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g}\n",
+                       r.structure, r.compiler, r.probabilities, r.quality.smallest_visiting,
                        r.quality.expected_trip_length, r.quality.estimated_trips,
-                       r.quality.estimated_steps, r.mean_trips, r.mean_steps, r.completed);
+                       r.quality.estimated_steps, r.mean_trips, r.mean_steps, r.completed,
+                       r.lower_bound);
+
+  // The goal: with optimised probabilities, the default compiler's map (exact) against the best
+  // map of any compiler or option, and against the lower bound.
+  fmt::print("optimised probabilities, mean simulated steps per structure:\n");
+  fmt::print("| structure | exact (default) | exact-any | best (whose) | exact / best | any / best | lower bound | exact / bound |\n|---|---|---|---|---|---|---|---|\n");
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0 && rows[i].structure == rows[i - 1].structure) continue;
+    const Row *exact = nullptr, *any = nullptr, *best = nullptr;
+    for (const Row& r : rows) {
+      if (r.structure != rows[i].structure || r.probabilities != "optimised") continue;
+      const std::string labels = "=" + r.compiler + "=";
+      if (labels.find("=exact=") != std::string::npos) exact = &r;
+      if (labels.find("=exact-any=") != std::string::npos) any = &r;
+      if (!best || r.mean_steps < best->mean_steps) best = &r;
+    }
+    if (!exact || !best) continue;
+    ratios.push_back(exact->mean_steps / best->mean_steps);
+    // "-": exact-any found no map within the bench's 10 s, or its construction did not finish.
+    fmt::print("| {} | {:.0f} | {} | {:.0f} ({}) | {:.2f} | {} | {:.0f} | {:.1f} |\n",
+               rows[i].structure, exact->mean_steps,
+               any ? fmt::format("{:.0f}", any->mean_steps) : "-", best->mean_steps,
+               best->compiler, ratios.back(),
+               any ? fmt::format("{:.2f}", any->mean_steps / best->mean_steps) : "-",
+               exact->lower_bound, exact->mean_steps / exact->lower_bound);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  if (!ratios.empty())
+    fmt::print("exact / best: median {:.2f}, worst {:.2f}, within 1.1 on {} of {}\n",
+               ratios[ratios.size() / 2], ratios.back(),
+               std::count_if(ratios.begin(), ratios.end(), [](double r) { return r <= 1.1; }),
+               ratios.size());
 
   const auto log_of = [&](auto get) {
     std::vector<double> v;

@@ -2,6 +2,7 @@
 // patient greedy disassembly, then the full certificates, then the face encoding on a SAT solver.
 #include "bfd/exact.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -12,6 +13,9 @@
 #include "bfd/planar.hpp"
 #include "bfd/removal_search.hpp"  // distances_from_start
 #include "termes/certificates.hpp"
+#include "termes/construction_quality.hpp"
+#include "termes/edge_csp.hpp"
+#include "termes/location_csp.hpp"
 #include "termes/sat_compiler.hpp"
 
 namespace termes::bfd {
@@ -70,6 +74,69 @@ CompileResult unbuildable(const UnbuildabilityCertificate& certificate, const ch
   return result;
 }
 
+// Up to this many locations, exact's default objective compares the maps of its two greedy
+// phases (assessing one costs about 0.1 s at 10^4 locations, where the probabilities are also
+// optimised, and 30 ms at 10^5): beyond, it returns the first as `any` does, so that compile
+// time at 10^6 locations stays what it was.
+constexpr std::size_t construction_choice_limit = 100'000;
+
+bool construction_objective(const CompileOptions& options) {
+  const auto it = options.parameters.find("objective");
+  if (it == options.parameters.end() || it->second == "construction") return true;
+  if (it->second == "any") return false;
+  throw std::invalid_argument(fmt::format(
+      "parameter objective: unknown value '{}' (expected construction or any)", it->second));
+}
+
+// A map found by one of exact's phases, named for the statistics ("decided_by_NAME").
+struct Candidate {
+  const char* name;
+  CompileResult result;
+};
+
+// Up to this many locations the default objective also asks the two CSP compilers for a map,
+// each for at most csp_candidate_seconds: on small structures their maps, whose value order
+// points edges away from the start, are often the ones that build fastest.
+constexpr std::size_t csp_candidate_limit = 10'000;
+constexpr double csp_candidate_seconds = 0.25;
+using MakeCompiler = std::unique_ptr<Compiler> (*)();
+constexpr std::pair<const char*, MakeCompiler> csp_candidates[] = {
+    {"location_csp", make_location_csp_compiler}, {"edge_csp", make_edge_csp_compiler}};
+
+CompileOptions csp_candidate_options(const CompileOptions& options, StopCondition& clock) {
+  CompileOptions o;
+  o.cancel = options.cancel;
+  o.memory_limit_kb = options.memory_limit_kb;
+  o.time_limit_seconds = csp_candidate_seconds;
+  if (options.time_limit_seconds > 0)
+    o.time_limit_seconds = std::max(1e-3, std::min(o.time_limit_seconds,
+                                                   clock.remaining_seconds() / 4));
+  return o;
+}
+
+// Of valid maps, the one robots are estimated to build fastest (construction_quality.hpp:
+// with optimised probabilities where the structure is small enough, else uniform ones). Alg. 1
+// removes breadth-first from the exits, so its maps follow the way to the exits and often
+// snake; the farthest-first order and the CSP value orders point edges away from the start.
+CompileResult faster_to_build(const Structure& structure, std::vector<Candidate> candidates) {
+  std::size_t best = 0;
+  std::vector<double> estimates;
+  std::uint64_t nodes = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const ConstructionAssessment a = assess_construction(structure, *candidates[k].result.map);
+    estimates.push_back(a.optimised ? a.optimised->estimated_steps : a.uniform.estimated_steps);
+    nodes += candidates[k].result.statistics.nodes;
+    if (estimates[k] < estimates[best]) best = k;
+  }
+  CompileResult chosen = std::move(candidates[best].result);
+  chosen.statistics.nodes = nodes;
+  chosen.statistics.extra.emplace_back(fmt::format("decided_by_{}", candidates[best].name), 1);
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    chosen.statistics.extra.emplace_back(
+        fmt::format("estimated_steps_{}", candidates[k].name), estimates[k]);
+  return chosen;
+}
+
 // The options for a later phase: what is left of the time limit.
 CompileOptions remaining_options(const CompileOptions& options, const StopCondition& clock) {
   CompileOptions rest = options;
@@ -87,7 +154,14 @@ class ExactCompiler final : public Compiler {
   }
   bool is_complete() const override { return true; }
   std::vector<std::pair<std::string, std::string>> parameters() const override {
-    return sat_parameters();
+    auto parameters = sat_parameters();
+    parameters.emplace_back(
+        "objective",
+        fmt::format("construction (default) or any: with construction, up to {} locations, the "
+                    "map of the two greedy phases that robots are estimated to build faster; "
+                    "any: the first map found",
+                    construction_choice_limit));
+    return parameters;
   }
 
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
@@ -96,9 +170,11 @@ class ExactCompiler final : public Compiler {
     // 1. A certificate that costs nothing: Property 2 at an exit, neighbouring exits.
     if (const auto certificate = check_exits(structure)) return unbuildable(*certificate, "exits");
 
+    const bool for_construction = construction_objective(options) &&
+                                  structure.location_count() <= construction_choice_limit;
     // 2. Alg. 1 exactly as bfd-planar runs it: when it succeeds, exact costs what it costs.
     CompileResult greedy = greedy_disassembly(structure, options, GreedyPolicy::breadth_first);
-    if (greedy.status == CompileStatus::map) {
+    if (greedy.status == CompileStatus::map && !for_construction) {
       greedy.statistics.extra.emplace_back("decided_by_bfd_planar", 1);
       return greedy;
     }
@@ -108,6 +184,23 @@ class ExactCompiler final : public Compiler {
     std::vector<Index> removed;
     CompileResult patient = greedy_disassembly(structure, remaining_options(options, clock),
                                                GreedyPolicy::farthest_from_start, &removed);
+    if (for_construction) {
+      std::vector<Candidate> candidates;
+      if (greedy.status == CompileStatus::map)
+        candidates.push_back({"bfd_planar", std::move(greedy)});
+      if (patient.status == CompileStatus::map)
+        candidates.push_back({"greedy", std::move(patient)});
+      if (structure.location_count() <= csp_candidate_limit)
+        for (const auto& [name, make] : csp_candidates) {
+          CompileResult found = make()->compile(structure, csp_candidate_options(options, clock));
+          if (found.status == CompileStatus::map) candidates.push_back({name, std::move(found)});
+        }
+      if (!candidates.empty()) return faster_to_build(structure, std::move(candidates));
+    }
+    if (greedy.status == CompileStatus::map) {
+      greedy.statistics.extra.emplace_back("decided_by_bfd_planar", 1);
+      return greedy;
+    }
     if (patient.status == CompileStatus::map) {
       patient.statistics.extra.emplace_back("decided_by_greedy", 1);
       return patient;

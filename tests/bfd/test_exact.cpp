@@ -3,6 +3,8 @@
 // certificates would otherwise decide first); every map goes through the shared validator.
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include <fmt/format.h>
 
 #include "bfd/disassembly.hpp"
@@ -12,6 +14,7 @@
 #include "support/brute_force.hpp"
 #include "support/random_structure.hpp"
 #include "termes/certificates.hpp"
+#include "termes/construction_quality.hpp"
 #include "termes/generators.hpp"
 #include "termes/structure_format.hpp"
 #include "termes/validator.hpp"
@@ -103,14 +106,58 @@ TEST_CASE("the farthest-first greedy removes every exit before anything else", "
   CHECK(validate_map(s, *r.map).valid());
 }
 
-TEST_CASE("exact takes bfd-planar's map when Alg. 1 succeeds", "[exact]") {
+TEST_CASE("exact --set objective=any takes bfd-planar's map when Alg. 1 succeeds", "[exact]") {
   const GeneratedStructure g = generate(Family::random_buildable, {30, 2, 7});
   const CompileResult planar = run_compiler(compiler("bfd-planar"), g.structure);
-  const CompileResult exact = run_compiler(compiler("exact"), g.structure);
+  CompileOptions any;
+  any.parameters["objective"] = "any";
+  const CompileResult exact = run_compiler(compiler("exact"), g.structure, any);
   REQUIRE(planar.status == CompileStatus::map);
   REQUIRE(exact.status == CompileStatus::map);
   CHECK(*exact.map == *planar.map);
   CHECK(has_extra(exact, "decided_by_bfd_planar"));
+  CHECK_FALSE(has_extra(exact, "estimated_steps_bfd_planar"));
+  any.parameters["objective"] = "fastest";
+  CHECK_THROWS_WITH(run_compiler(compiler("exact"), g.structure, any),
+                    Catch::Contains("expected construction or any"));
+}
+
+namespace {
+double extra_value(const CompileResult& r, const std::string& name) {
+  for (const auto& [key, value] : r.statistics.extra)
+    if (key == name) return value;
+  return -1;
+}
+}  // namespace
+
+TEST_CASE("exact's default objective returns the candidate map estimated to build fastest",
+          "[exact][quality]") {
+  // Terrain 16 x 16, holes 0.05, seed 4 (heights up to 4): the first map found (Alg. 1's) takes
+  // about 5 times as many simulated steps as the CSP compilers' (docs/results.md).
+  GeneratorOptions o{16, 4, 4};
+  o.holes = 0.05;
+  const Structure s = generate(Family::terrain, o).structure;
+  CompileOptions any;
+  any.parameters["objective"] = "any";
+  const CompileResult first = run_compiler(compiler("exact"), s, any);
+  const CompileResult chosen = run_compiler(compiler("exact"), s);
+  REQUIRE(first.status == CompileStatus::map);
+  REQUIRE(chosen.status == CompileStatus::map);
+  CHECK(validate_map(s, *chosen.map).valid());
+  // Every candidate was estimated, and the chosen one has the smallest estimate.
+  double smallest = std::numeric_limits<double>::infinity();
+  std::string smallest_name;
+  for (const char* name : {"bfd_planar", "greedy", "location_csp", "edge_csp"}) {
+    const double e = extra_value(chosen, std::string("estimated_steps_") + name);
+    if (e >= 0 && e < smallest) smallest = e, smallest_name = name;
+  }
+  REQUIRE(smallest_name != "");
+  CHECK(has_extra(chosen, "decided_by_" + smallest_name));
+  const auto estimate = [&](const Map& map) {
+    return assess_construction(s, map).optimised->estimated_steps;
+  };
+  CHECK(estimate(*chosen.map) == Approx(smallest));
+  CHECK(estimate(*chosen.map) < estimate(*first.map));
 }
 
 // The exhaustive class of the CSP compilers' tests (tests/termes/test_csp_compilers.cpp): every
