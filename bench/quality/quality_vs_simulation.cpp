@@ -3,9 +3,12 @@
 // compilers return, with uniform and with optimised transition probabilities, the measures and
 // the simulated construction (5 robots). Writes one CSV row per (structure, map, probabilities)
 // and prints the correlations of log10(measure) with log10(mean simulated steps).
-//   quality-vs-simulation [--runs K] [--csv FILE]
+//   quality-vs-simulation [--runs K] [--csv FILE] [--structure FILE]...
+// With --structure, only the given structure files are used (e.g. structures of other groups'
+// simulators, converted to the text format; not in this repository).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numeric>
@@ -21,14 +24,16 @@
 #include "termes/optimization.hpp"
 #include "termes/probabilities.hpp"
 #include "termes/simulation.hpp"
+#include "termes/structure_format.hpp"
 
 using namespace termes;
 
 namespace {
 
 struct Case {
-  std::string family;
+  std::string family;  // a generator family, or "file"
   GeneratorOptions options;
+  std::string path;  // for "file"
 };
 
 struct Row {
@@ -82,25 +87,35 @@ int main(int argc, char** argv) {
   std::string csv_path = "bench/results/quality/quality-vs-simulation.csv";
   app.add_option("--runs", runs, "simulation runs per map and probabilities")->capture_default_str();
   app.add_option("--csv", csv_path, "where to write the rows")->capture_default_str();
+  std::vector<std::string> structure_files;
+  app.add_option("--structure", structure_files, "use these structure files instead");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Case> cases;
   for (const std::uint32_t size : {8u, 12u, 15u})
     for (std::uint64_t seed = 1; seed <= 3; ++seed)
-      cases.push_back({"random-buildable", {size, seed, 3}});
+      cases.push_back({"random-buildable", {size, seed, 3}, {}});
   for (const std::uint32_t size : {16u, 30u})
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
       GeneratorOptions o{size, seed, 4};
       o.holes = 0.05;
-      cases.push_back({"terrain", o});  // unbuildable ones have no map and drop out
+      cases.push_back({"terrain", o, {}});  // unbuildable ones have no map and drop out
     }
-  cases.push_back({"flat", {10, 1, 1}});
+  cases.push_back({"flat", {10, 1, 1}, {}});
+  if (!structure_files.empty()) {
+    cases.clear();
+    for (const std::string& path : structure_files) cases.push_back({"file", {}, path});
+  }
 
   std::vector<Row> rows;
   for (const Case& c : cases) {
-    const GeneratedStructure g = generate(*family_from_string(c.family), c.options);
+    const GeneratedStructure g =
+        c.family == "file" ? GeneratedStructure{read_structure_file(c.path), std::nullopt, {}}
+                           : generate(*family_from_string(c.family), c.options);
     const Structure& s = g.structure;
-    const std::string name = fmt::format("{}-{}-s{}", c.family, c.options.size, c.options.seed);
+    const std::string name =
+        c.family == "file" ? std::filesystem::path(c.path).stem().string()
+                           : fmt::format("{}-{}-s{}", c.family, c.options.size, c.options.seed);
     // Every distinct map, named by all the compilers (and options) that return it, e.g.
     // "exact=location-csp"; "exact-any" is exact with --set objective=any (today's fast path).
     std::vector<std::pair<std::string, Map>> maps;

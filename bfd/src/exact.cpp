@@ -94,20 +94,26 @@ struct Candidate {
   CompileResult result;
 };
 
-// Up to this many locations the default objective also asks the two CSP compilers for a map,
-// each for at most csp_candidate_seconds: on small structures their maps, whose value order
-// points edges away from the start, are often the ones that build fastest.
+// Up to this many locations the default objective also asks the two CSP compilers and the SAT
+// solver for a map, each for at most csp_candidate_seconds: on small structures their maps,
+// whose value orders and phases point edges away from the start, often build fastest.
 constexpr std::size_t csp_candidate_limit = 10'000;
 constexpr double csp_candidate_seconds = 0.25;
 using MakeCompiler = std::unique_ptr<Compiler> (*)();
 constexpr std::pair<const char*, MakeCompiler> csp_candidates[] = {
-    {"location_csp", make_location_csp_compiler}, {"edge_csp", make_edge_csp_compiler}};
+    {"location_csp", make_location_csp_compiler},
+    {"edge_csp", make_edge_csp_compiler},
+    // The face encoding with its default phases (edges away from the start): on the Samurai
+    // structure of the Napp group's simulator its map builds 6.9 times faster than the greedy
+    // phases' (docs/results.md).
+    {"sat", make_sat_compiler}};
 
 CompileOptions csp_candidate_options(const CompileOptions& options, StopCondition& clock) {
   CompileOptions o;
   o.cancel = options.cancel;
   o.memory_limit_kb = options.memory_limit_kb;
   o.time_limit_seconds = csp_candidate_seconds;
+  o.explanation_seconds = 0;  // only a map is wanted here
   if (options.time_limit_seconds > 0)
     o.time_limit_seconds = std::max(1e-3, std::min(o.time_limit_seconds,
                                                    clock.remaining_seconds() / 4));
@@ -130,7 +136,7 @@ CompileResult faster_to_build(const Structure& structure, std::vector<Candidate>
   }
   CompileResult chosen = std::move(candidates[best].result);
   chosen.statistics.nodes = nodes;
-  chosen.statistics.extra.emplace_back(fmt::format("decided_by_{}", candidates[best].name), 1);
+  chosen.statistics.extra.emplace_back(fmt::format("chosen_{}", candidates[best].name), 1);
   for (std::size_t k = 0; k < candidates.size(); ++k)
     chosen.statistics.extra.emplace_back(
         fmt::format("estimated_steps_{}", candidates[k].name), estimates[k]);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -10,37 +12,93 @@
 
 namespace termes {
 
-ConstructionQuality construction_quality(const TransitionGraph& graph, const Structure& structure,
-                                         std::span<const double> transition,
-                                         std::uint32_t robots) {
+namespace {
+
+// The measures from one visiting probability per location, given as (cell, P) pairs.
+template <typename ForEachLocation>
+ConstructionQuality quality_from_visits(const Structure& structure, std::uint32_t robots,
+                                        ForEachLocation&& for_each_location) {
   ConstructionQuality q;
-  const std::vector<double> visiting = visiting_probabilities(graph, transition);
   q.smallest_visiting = std::numeric_limits<double>::infinity();
   double bottleneck = 0;
-  for (std::size_t v = 0; v < graph.node_count(); ++v) {
-    const double p = visiting[v];
+  std::size_t locations = 0;
+  for_each_location([&](Index cell, double p) {
+    ++locations;
     q.expected_trip_length += p;
-    const Index cell = graph.location(v);
     if (p < q.smallest_visiting) {
       q.smallest_visiting = p;
       q.rarest_location = cell;
     }
     const double demand = static_cast<double>(structure.height(cell));
     bottleneck = std::max(bottleneck, p > 0 ? demand / p : std::numeric_limits<double>::infinity());
-  }
-  if (graph.node_count() == 0) q.smallest_visiting = 0;
+  });
+  if (locations == 0) q.smallest_visiting = 0;
   q.estimated_trips = std::max(static_cast<double>(structure.brick_count()), bottleneck);
   q.estimated_steps = q.estimated_trips * q.expected_trip_length / std::max(1u, robots);
   return q;
 }
 
+}  // namespace
+
+ConstructionQuality construction_quality(const TransitionGraph& graph, const Structure& structure,
+                                         std::span<const double> transition,
+                                         std::uint32_t robots) {
+  const std::vector<double> visiting = visiting_probabilities(graph, transition);
+  return quality_from_visits(structure, robots, [&](auto&& visit) {
+    for (std::size_t v = 0; v < graph.node_count(); ++v) visit(graph.location(v), visiting[v]);
+  });
+}
+
+ConstructionQuality uniform_construction_quality(const Structure& s, const Map& map,
+                                                 std::uint32_t robots) {
+  // Kahn's algorithm over the traversable map edges, each location passing P / (its number of
+  // traversable children) to each child: P of Sec. 8 for uniform choices.
+  std::vector<std::uint8_t> waiting(s.cell_count(), 0), children(s.cell_count(), 0);
+  const auto walkable = [&](Index from, Index to) {
+    return to != no_index && map.points(from, to) && s.traversable(from, to);
+  };
+  for (Index v = 0; v < s.cell_count(); ++v) {
+    if (!s.is_location(v)) continue;
+    for (const Direction d : all_directions) {
+      const Index n = s.neighbour(v, d);
+      if (!walkable(v, n)) continue;
+      ++children[v];
+      ++waiting[n];
+    }
+  }
+  std::vector<double> visiting(s.cell_count(), 0.0);
+  visiting[s.start()] = 1.0;
+  std::vector<Index> order;
+  order.reserve(s.location_count());
+  for (Index v = 0; v < s.cell_count(); ++v)
+    if (s.is_location(v) && waiting[v] == 0) order.push_back(v);
+  for (std::size_t head = 0; head < order.size(); ++head) {
+    const Index v = order[head];
+    const double share = children[v] > 0 ? visiting[v] / children[v] : 0.0;
+    for (const Direction d : all_directions) {
+      const Index n = s.neighbour(v, d);
+      if (!walkable(v, n)) continue;
+      visiting[n] += share;
+      if (--waiting[n] == 0) order.push_back(n);
+    }
+  }
+  if (order.size() != s.location_count())
+    throw std::invalid_argument("uniform_construction_quality: the map has a cycle of traversable edges");
+  return quality_from_visits(s, robots, [&](auto&& visit) {
+    for (const Index v : order) visit(v, visiting[v]);
+  });
+}
+
 ConstructionAssessment assess_construction(const Structure& structure, const Map& map,
                                            const AssessmentOptions& options) {
   ConstructionAssessment a;
+  if (structure.location_count() > options.optimise_up_to_locations) {
+    a.uniform = uniform_construction_quality(structure, map, options.robots);
+    return a;
+  }
   const TransitionGraph graph(structure, map);
   const TransitionProbabilities uniform = uniform_transition_probabilities(graph);
   a.uniform = construction_quality(graph, structure, uniform, options.robots);
-  if (structure.location_count() > options.optimise_up_to_locations) return a;
   const VisitingObjective objective(graph, unit_demand(graph));
   OptimizationOptions optimization;
   optimization.method = OptimizationMethod::projected_gradient;

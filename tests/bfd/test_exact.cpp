@@ -84,8 +84,14 @@ TEST_CASE("exact compiles the buildable structures on which Alg. 1 gets stuck", 
     const CompileResult r = run_compiler(compiler("exact"), s);
     REQUIRE(r.status == CompileStatus::map);
     CHECK(validate_map(s, *r.map).valid());
-    // The patient greedy phase (retries at every neighbour's removal) finds these.
-    CHECK(has_extra(r, "decided_by_greedy"));
+    // The patient greedy phase (retries at every neighbour's removal) finds these: with
+    // objective=any its map is the one returned.
+    CompileOptions any;
+    any.parameters["objective"] = "any";
+    const CompileResult first = run_compiler(compiler("exact"), s, any);
+    REQUIRE(first.status == CompileStatus::map);
+    CHECK(has_extra(first, "decided_by_greedy"));
+    CHECK(has_extra(r, "estimated_steps_greedy"));
   }
 }
 
@@ -147,12 +153,12 @@ TEST_CASE("exact's default objective returns the candidate map estimated to buil
   // Every candidate was estimated, and the chosen one has the smallest estimate.
   double smallest = std::numeric_limits<double>::infinity();
   std::string smallest_name;
-  for (const char* name : {"bfd_planar", "greedy", "location_csp", "edge_csp"}) {
+  for (const char* name : {"bfd_planar", "greedy", "location_csp", "edge_csp", "sat"}) {
     const double e = extra_value(chosen, std::string("estimated_steps_") + name);
     if (e >= 0 && e < smallest) smallest = e, smallest_name = name;
   }
   REQUIRE(smallest_name != "");
-  CHECK(has_extra(chosen, "decided_by_" + smallest_name));
+  CHECK(has_extra(chosen, "chosen_" + smallest_name));
   const auto estimate = [&](const Map& map) {
     return assess_construction(s, map).optimised->estimated_steps;
   };

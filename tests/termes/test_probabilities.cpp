@@ -292,3 +292,17 @@ TEST_CASE("assess_construction optimises small structures only, and optimising h
   no_optimisation.optimise_up_to_locations = 100;
   CHECK_FALSE(assess_construction(g.structure, *g.witness, no_optimisation).optimised);
 }
+
+TEST_CASE("uniform_construction_quality agrees with the TransitionGraph computation",
+          "[probabilities][quality]") {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const GeneratedStructure g = generate(Family::random_buildable, {12, seed, 4});
+    const TransitionGraph graph(g.structure, *g.witness);
+    const ConstructionQuality by_graph = construction_quality(
+        graph, g.structure, uniform_transition_probabilities(graph), 3);
+    const ConstructionQuality direct = uniform_construction_quality(g.structure, *g.witness, 3);
+    CHECK(direct.smallest_visiting == Approx(by_graph.smallest_visiting).epsilon(1e-12));
+    CHECK(direct.expected_trip_length == Approx(by_graph.expected_trip_length).epsilon(1e-12));
+    CHECK(direct.estimated_steps == Approx(by_graph.estimated_steps).epsilon(1e-12));
+  }
+}

@@ -37,6 +37,12 @@ ConstructionQuality construction_quality(const TransitionGraph& graph, const Str
                                          std::span<const double> transition,
                                          std::uint32_t robots = 5);
 
+// The same for uniform probabilities, straight on the grid without a TransitionGraph (about a
+// third of the time: 0.1 s at 10^6 locations). Throws std::invalid_argument if the traversable
+// map edges have a cycle.
+ConstructionQuality uniform_construction_quality(const Structure& structure, const Map& map,
+                                                 std::uint32_t robots = 5);
+
 // The measures of a map under uniform transition probabilities and, for structures small
 // enough, after optimising them as `termes optimize` does (projected gradient).
 struct ConstructionAssessment {
