@@ -75,9 +75,9 @@ CompileResult unbuildable(const UnbuildabilityCertificate& certificate, const ch
 }
 
 // Up to this many locations, exact's default objective compares the maps of its two greedy
-// phases (assessing one costs about 0.1 s at 10^4 locations, where the probabilities are also
-// optimised, and 30 ms at 10^5): beyond, it returns the first as `any` does, so that compile
-// time at 10^6 locations stays what it was.
+// phases (assessing one with uniform probabilities costs about 10 ms at 10^5 locations):
+// beyond, it returns the first as `any` does, so that compile time at 10^6 locations stays
+// what it was.
 constexpr std::size_t construction_choice_limit = 100'000;
 
 bool construction_objective(const CompileOptions& options) {
@@ -97,8 +97,16 @@ struct Candidate {
 // Up to this many locations the default objective also asks the two CSP compilers and the SAT
 // solver for a map, each for at most csp_candidate_seconds: on small structures their maps,
 // whose value orders and phases point edges away from the start, often build fastest.
-constexpr std::size_t csp_candidate_limit = 10'000;
-constexpr double csp_candidate_seconds = 0.25;
+constexpr std::size_t csp_candidate_limit = 2'500;
+constexpr double csp_candidate_seconds = 0.1;
+// The estimates use optimised probabilities up to csp_candidate_limit locations (100
+// projected-gradient steps: about 25 ms at 2,500 locations), uniform ones above.
+AssessmentOptions chooser_assessment() {
+  AssessmentOptions o;
+  o.optimise_up_to_locations = csp_candidate_limit;
+  o.optimisation_iterations = 100;
+  return o;
+}
 using MakeCompiler = std::unique_ptr<Compiler> (*)();
 constexpr std::pair<const char*, MakeCompiler> csp_candidates[] = {
     {"location_csp", make_location_csp_compiler},
@@ -129,7 +137,8 @@ CompileResult faster_to_build(const Structure& structure, std::vector<Candidate>
   std::vector<double> estimates;
   std::uint64_t nodes = 0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
-    const ConstructionAssessment a = assess_construction(structure, *candidates[k].result.map);
+    const ConstructionAssessment a =
+        assess_construction(structure, *candidates[k].result.map, chooser_assessment());
     estimates.push_back(a.optimised ? a.optimised->estimated_steps : a.uniform.estimated_steps);
     nodes += candidates[k].result.statistics.nodes;
     if (estimates[k] < estimates[best]) best = k;
