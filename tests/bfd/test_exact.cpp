@@ -162,7 +162,8 @@ TEST_CASE("exact's default objective returns the candidate map estimated to buil
   const auto estimate = [&](const Map& map) {
     return assess_construction(s, map).optimised->estimated_steps;
   };
-  CHECK(estimate(*chosen.map) == Approx(smallest));
+  // (exact's estimates use 100 optimisation steps, assess_construction's default 300.)
+  CHECK(estimate(*chosen.map) == Approx(smallest).epsilon(0.01));
   CHECK(estimate(*chosen.map) < estimate(*first.map));
 }
 
