@@ -112,13 +112,16 @@ ConstructionAssessment assess_construction(const Structure& structure, const Map
 
 std::string describe(const ConstructionAssessment& a, const Structure& structure,
                      std::uint32_t robots) {
+  const double bricks = std::max<double>(1, static_cast<double>(structure.brick_count()));
   const auto part = [&](const ConstructionQuality& q) {
-    return fmt::format("smallest P_i {:.2g}{}, trips of {:.1f} locations, about {:.2g} steps",
-                       q.smallest_visiting,
-                       q.rarest_location == no_index
-                           ? std::string()
-                           : " at " + format_cell(structure, q.rarest_location),
-                       q.expected_trip_length, q.estimated_steps);
+    return fmt::format(
+        "smallest P_i {:.2g}{}, trips of {:.1f} locations, about {:.2g} steps (per brick: {:.3g} "
+        "trips, {:.3g} steps)",
+        q.smallest_visiting,
+        q.rarest_location == no_index ? std::string()
+                                      : " at " + format_cell(structure, q.rarest_location),
+        q.expected_trip_length, q.estimated_steps, q.estimated_trips / bricks,
+        q.estimated_steps / bricks);
   };
   std::string out =
       fmt::format("construction ({} robots): uniform: {}", robots, part(a.uniform));

@@ -65,8 +65,9 @@ ConstructionAssessment assess_construction(const Structure& structure, const Map
                                            const AssessmentOptions& options = {});
 
 // One line: "construction (5 robots): uniform: smallest P_i 6.1e-05 at (0,14), trips of 29.0
-// locations, about 4.7e+05 steps; optimised (J 1.41 -> 5e-16): smallest P_i 0.067 ..., about
-// 3.9e+03 steps".
+// locations, about 1.9e+05 steps (per brick: 76.4 trips, 443 steps); optimised (J 1.41 ->
+// 1.19e-05): smallest P_i 0.066 at (0,14), ..., about 2.5e+03 steps (per brick: 1 trips, 5.8
+// steps)".
 std::string describe(const ConstructionAssessment& assessment, const Structure& structure,
                      std::uint32_t robots = 5);
 
