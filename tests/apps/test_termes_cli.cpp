@@ -255,3 +255,26 @@ TEST_CASE("a very large SVG is announced before it is drawn", "[cli][robustness]
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("compile and render say how fast robots would build along the map; --objective",
+          "[cli][quality]") {
+  const std::string developers = examples + "developers.txt";
+  const auto compiled = run_program(termes_cli + " compile " + developers);
+  CHECK(compiled.status == 0);
+  CHECK_THAT(compiled.err, Catch::Contains("construction (5 robots): uniform: smallest P_i "));
+  CHECK_THAT(compiled.err, Catch::Contains("; optimised (J "));
+  CHECK_THAT(compiled.err, Catch::Contains(" steps (per brick: "));
+  CHECK(run_program(termes_cli + " compile " + developers + " --quiet").err.empty());
+  const auto rendered = run_program(termes_cli + " render " + developers + " " + examples +
+                                    "developers-map.json");
+  CHECK(rendered.status == 0);
+  CHECK_THAT(rendered.err, Catch::Contains("construction (5 robots): uniform: "));
+  // --objective: exact's choice among maps; the first map found with any; refused elsewhere.
+  const auto any = run_program(termes_cli + " compile " + developers + " --objective any");
+  CHECK(any.status == 0);
+  const auto wrong = run_program(termes_cli + " compile " + developers +
+                                 " --compiler location-csp --objective any");
+  CHECK(wrong.status == 2);
+  CHECK_THAT(wrong.err, Catch::Contains("--objective: location-csp has no choice among maps"));
+  CHECK(run_program(termes_cli + " compile " + developers + " --objective fastest").status == 2);
+}
