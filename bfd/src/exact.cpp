@@ -137,10 +137,17 @@ CompileResult faster_to_build(const Structure& structure, std::vector<Candidate>
   std::vector<double> estimates;
   std::uint64_t nodes = 0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
+    nodes += candidates[k].result.statistics.nodes;
+    // Phases often find the same map (on small structures nearly always): assess it once.
+    std::size_t same = 0;
+    while (same < k && !(*candidates[same].result.map == *candidates[k].result.map)) ++same;
+    if (same < k) {
+      estimates.push_back(estimates[same]);
+      continue;
+    }
     const ConstructionAssessment a =
         assess_construction(structure, *candidates[k].result.map, chooser_assessment());
     estimates.push_back(a.optimised ? a.optimised->estimated_steps : a.uniform.estimated_steps);
-    nodes += candidates[k].result.statistics.nodes;
     if (estimates[k] < estimates[best]) best = k;
   }
   CompileResult chosen = std::move(candidates[best].result);

@@ -256,7 +256,7 @@ TEST_CASE("a very large SVG is announced before it is drawn", "[cli][robustness]
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("compile and render say how fast robots would build along the map; --objective",
+TEST_CASE("compile and render say how fast robots would build along the map, and --objective",
           "[cli][quality]") {
   const std::string developers = examples + "developers.txt";
   const auto compiled = run_program(termes_cli + " compile " + developers);
