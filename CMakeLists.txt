@@ -14,6 +14,13 @@ endif()
 option(TERMES_WERROR "Treat compiler warnings as errors" OFF)
 option(TERMES_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TERMES_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see the fuzz preset)" OFF)
+option(TERMES_PYTHON "Build the Python module `termes` (pybind11; see docs/python.md)" ON)
+
+# The Python module is a shared object that links the static libraries of the project, so
+# their code must be position independent (costs nothing measurable on x86-64).
+if(TERMES_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # Every target of the project links this to get the same warning set.
 add_library(termes_warnings INTERFACE)
@@ -45,6 +52,10 @@ if(TERMES_BUILD_TESTS)
   include(CTest)
   include(Catch)
   add_subdirectory(tests)
+endif()
+
+if(TERMES_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(TERMES_FUZZ)

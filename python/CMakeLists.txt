@@ -1,0 +1,44 @@
+# python/: the Python module `termes` (docs/python.md): a pybind11 extension `termes._termes`
+# over the C++ libraries, and a thin pure-Python layer in termes/. Both end up in
+# ${CMAKE_CURRENT_BINARY_DIR}/termes, so that PYTHONPATH=<build>/python makes `import termes` work.
+
+# Debian's interpreter, which the Debian packages python3-numpy, python3-networkx and
+# python3-pytest belong to; another python3 first on PATH (pyenv, a venv) would lack them or
+# have an ABI the module was not built for. Python3_EXECUTABLE=... on the command line overrides.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the termes module")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+# pybind11's own search would look for an interpreter again; make it use the same one.
+set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "" FORCE)
+find_package(pybind11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# NO_EXTRAS: no link-time optimisation (the static libraries are not LTO objects, so it would
+# only re-optimise this file, serially, with GCC 12's false -Wstringop-overflow warnings).
+pybind11_add_module(termes_python NO_EXTRAS src/termes_module.cpp)
+set_target_properties(termes_python PROPERTIES
+  OUTPUT_NAME _termes
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/termes)
+target_compile_definitions(termes_python PRIVATE TERMES_VERSION="${PROJECT_VERSION}")
+target_link_libraries(termes_python PRIVATE termes_bfd termes_core Threads::Threads termes_warnings)
+# The static libraries' symbols stay inside the module instead of being exported from it.
+target_link_options(termes_python PRIVATE -Wl,--exclude-libs,ALL)
+
+# The pure-Python part, copied next to the extension (configure_file re-runs on a change).
+file(GLOB termes_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/termes/*.py)
+foreach(source ${termes_python_sources})
+  get_filename_component(name ${source} NAME)
+  configure_file(${source} ${CMAKE_CURRENT_BINARY_DIR}/termes/${name} COPYONLY)
+endforeach()
+
+if(TERMES_BUILD_TESTS)
+  # pytest writes its cache into the build folder, never into the sources.
+  add_test(NAME python_tests
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_tests PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1"
+    LABELS python)
+endif()
