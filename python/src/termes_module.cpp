@@ -126,8 +126,10 @@ void require_same_grid(const Structure& structure, const PyMap& map) {
                                 std::to_string(structure.cols()));
 }
 
-Structure structure_from_heights(const py::array& heights_in, std::optional<CellTuple> start,
+Structure structure_from_heights(const py::object& heights_object, std::optional<CellTuple> start,
                                  const std::vector<CellTuple>& exits) {
+  // Nested lists too: whatever numpy.asarray makes an array of.
+  const py::array heights_in = py::module_::import("numpy").attr("asarray")(heights_object);
   if (heights_in.ndim() != 2)
     throw std::invalid_argument("heights must be a 2-D array, not " +
                                 std::to_string(heights_in.ndim()) + "-D");
