@@ -84,11 +84,9 @@ def _map_to_networkx(self):
     start = structure.start
     exits = set(structure.exits)
     graph = networkx.DiGraph()
-    for r in range(structure.rows):
-        for c in range(structure.cols):
-            if heights[r, c] > 0:
-                graph.add_node((r, c), height=int(heights[r, c]), start=(r, c) == start,
-                               exit=(r, c) in exits)
+    for r, c in zip(*heights.nonzero()):  # the locations, row by row
+        cell = (int(r), int(c))
+        graph.add_node(cell, height=int(heights[cell]), start=cell == start, exit=cell in exits)
     edges, traversable, probability = self._edge_data()
     for k in range(len(edges)):
         r1, c1, r2, c2 = (int(x) for x in edges[k])

@@ -79,17 +79,23 @@ def test_time_limit_stops_a_long_search():
     assert "time limit" in result.reason
 
 
-def test_ctrl_c_interrupts_compile():
-    structure = termes.generate("terrain", 80).structure
+@pytest.mark.parametrize("compiler", ["edge-csp", "exact"])
+def test_ctrl_c_interrupts_compile(compiler):
+    # Both run for more than 5 s on these structures; SIGINT after 0.5 s must stop them soon.
+    structure = termes.generate("terrain", 80 if compiler == "edge-csp" else 150).structure
+    # A shell without job control starts background commands with SIGINT ignored, and Python
+    # then leaves it so; the test needs Python's usual handler.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
     started = time.monotonic()
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            termes.compile(structure, "edge-csp", time_limit=60)
+            termes.compile(structure, compiler, time_limit=60)
+        assert time.monotonic() - started < 5
     finally:
         timer.cancel()
-    assert time.monotonic() - started < 10
+        signal.signal(signal.SIGINT, previous)
 
 
 def test_compile_releases_the_gil():
