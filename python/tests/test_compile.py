@@ -55,9 +55,27 @@ def test_every_compiler_on_every_family(compiler, family):
                     assert result.status == "unbuildable"
 
 
+def test_generate():
+    for family in FAMILIES:
+        generated = termes.generate(family, 7, seed=5, max_height=4)
+        structure, witness = generated
+        assert structure == generated.structure
+        assert (structure.rows, structure.cols) == (7, 7)
+        assert structure.problem == ""
+        assert int(structure.heights.max()) <= (4 if family.startswith("random") else 10**6)
+        assert (witness is not None) == (family in ("flat", "random-buildable"))
+        assert bool(generated.unbuildable_reason) == (family in ("random-unbuildable", "rafts"))
+    # Deterministic for a seed, different for another.
+    assert termes.generate("terrain", 9, seed=3).structure == termes.generate("terrain", 9, seed=3).structure
+    assert termes.generate("terrain", 9, seed=3).structure != termes.generate("terrain", 9, seed=4).structure
+    assert len(termes.generate("terrain", 12, exits=3).structure.exits) == 3
+
+
 def test_parameters_and_limits():
     structure = termes.generate("random-buildable", 6, seed=4).structure
     assert termes.compile(structure, "sat", phases="none").status == "map"
+    assert termes.compile(structure, "sat", blocks=True).status == "map"
+    assert termes.compile(structure, objective="any").status == "map"
     with pytest.raises(ValueError, match="unknown compiler"):
         termes.compile(structure, "no-such-compiler")
     with pytest.raises(ValueError):
