@@ -17,9 +17,12 @@ option(TERMES_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see the 
 option(TERMES_PYTHON "Build the Python module `termes` (pybind11; see docs/python.md)" ON)
 
 # The Python module is a shared object that links the static libraries of the project, so
-# their code must be position independent (costs nothing measurable on x86-64).
+# their code must be position independent.
 if(TERMES_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # With -fPIC, GCC assumes that any exported function may be replaced at load time and stops
+  # inlining such functions within their own file; nothing here relies on that interposition.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 endif()
 
 # Every target of the project links this to get the same warning set.
