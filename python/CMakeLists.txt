@@ -9,8 +9,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the termes module")
 endif()
 find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
-# pybind11's own search would look for an interpreter again; make it use the same one.
-set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE FILEPATH "" FORCE)
+# Found Python3 first, pybind11 uses it (its FindPython mode) instead of searching again.
 find_package(pybind11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -64,13 +64,28 @@ struct PyMap {
 };
 
 struct PyResult {
+  Structure structure;  // what was compiled, for the picture
   std::string compiler;
   std::string status;
   std::optional<PyMap> map;
   std::string reason;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> highlighted;
+  std::vector<Index> highlighted_cells;
   CompileStatistics statistics;
 };
+
+// The picture of `termes compile --format svg`: the map if there is one, and the highlighted
+// locations with what they mean for this status.
+std::string render_result_svg(const PyResult& r) {
+  RenderOptions options;
+  if (r.map) options.map = &r.map->map;
+  options.highlighted = r.highlighted_cells;
+  options.highlight_meaning = r.status == "unbuildable"
+                                  ? "locations whose conditions conflict (why no map exists)"
+                                  : "locations the compiler could not place (where it got stuck)";
+  options.title = r.compiler + ": " + r.status;
+  return render_svg(r.structure, options);
+}
 
 struct PyValidation {
   bool valid = false;
@@ -337,6 +352,7 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
   CompileResult result = run_interruptibly(
       cancel, [&compiler, structure, &options] { return run_compiler(compiler, structure, options); });
   PyResult out;
+  out.structure = structure;
   out.compiler = compiler.name();
   out.status = to_string(result.status);
   if (result.map) out.map = PyMap{structure, std::move(*result.map), {}};
@@ -345,6 +361,7 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
     const Cell c = structure.cell(i);
     out.highlighted.emplace_back(c.row, c.col);
   }
+  out.highlighted_cells = std::move(result.highlighted);
   out.statistics = std::move(result.statistics);
   return out;
 }
@@ -642,6 +659,7 @@ PYBIND11_MODULE(_termes, m) {
       .def_readonly("highlighted", &PyResult::highlighted,
                     "Locations a picture should mark, e.g. where a compiler got stuck.")
       .def_property_readonly("stats", [](const PyResult& r) { return statistics_dict(r.statistics); })
+      .def("_repr_svg_", &render_result_svg)
       .def("__repr__", [](const PyResult& r) {
         return "<termes.Result " + r.compiler + ": " + r.status + ">";
       });

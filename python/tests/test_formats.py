@@ -85,5 +85,9 @@ def test_pictures(small, small_map):
     svg = small_map._repr_svg_()
     assert "<svg" in svg and svg.rstrip().endswith("</svg>")
     assert "S" in small.to_ascii() and "E" in small.to_ascii()
+    assert "<svg" in termes.compile(small)._repr_svg_()
+    stuck = termes.compile(termes.generate("rafts", 6).structure, "bfd")
+    assert stuck.status == "undecided" and stuck.highlighted
+    assert "could not place" in stuck._repr_svg_()
     # The map's arrows appear in its ASCII picture, not in the structure's.
     assert any(arrow in small_map.to_ascii() for arrow in "<>^v")
