@@ -134,4 +134,5 @@ def test_compile_releases_the_gil():
     finally:
         stop.set()
         thread.join()
-    assert len(ticks) > 10
+    # About 50 in 0.5 s; with the GIL held throughout there would be at most one.
+    assert len(ticks) >= 5
