@@ -88,7 +88,8 @@ bool construction_objective(const CompileOptions& options) {
       "parameter objective: unknown value '{}' (expected construction or any)", it->second));
 }
 
-// A map found by one of exact's phases, named for the statistics ("decided_by_NAME").
+// A map found by one of exact's phases or candidates, named for the statistics ("chosen_NAME",
+// "estimated_steps_NAME").
 struct Candidate {
   const char* name;
   CompileResult result;
@@ -180,9 +181,10 @@ class ExactCompiler final : public Compiler {
     parameters.emplace_back(
         "objective",
         fmt::format("construction (default) or any: with construction, up to {} locations, the "
-                    "map of the two greedy phases that robots are estimated to build faster; "
+                    "map robots are estimated to build fastest among those of the two greedy "
+                    "phases (and, up to {} locations, of location-csp, edge-csp and sat); "
                     "any: the first map found",
-                    construction_choice_limit));
+                    construction_choice_limit, csp_candidate_limit));
     return parameters;
   }
 
