@@ -208,40 +208,49 @@ class ExactCompiler final : public Compiler {
     std::vector<Index> removed;
     CompileResult patient = greedy_disassembly(structure, remaining_options(options, clock),
                                                GreedyPolicy::farthest_from_start, &removed);
-    if (for_construction) {
-      std::vector<Candidate> candidates;
-      if (greedy.status == CompileStatus::map)
-        candidates.push_back({"bfd_planar", std::move(greedy)});
-      if (patient.status == CompileStatus::map)
-        candidates.push_back({"greedy", std::move(patient)});
-      if (structure.location_count() <= csp_candidate_limit)
-        for (const auto& [name, make] : csp_candidates) {
-          CompileResult found = make()->compile(structure, csp_candidate_options(options, clock));
-          if (found.status == CompileStatus::map) candidates.push_back({name, std::move(found)});
-        }
-      if (!candidates.empty()) return faster_to_build(structure, std::move(candidates));
-    }
-    if (greedy.status == CompileStatus::map) {
-      greedy.statistics.extra.emplace_back("decided_by_bfd_planar", 1);
-      return greedy;
-    }
-    if (patient.status == CompileStatus::map) {
+    const bool greedy_found =
+        greedy.status == CompileStatus::map || patient.status == CompileStatus::map;
+    if (!for_construction && patient.status == CompileStatus::map) {
       patient.statistics.extra.emplace_back("decided_by_greedy", 1);
       return patient;
     }
 
-    // 3. The full certificates (only now: they cost a few linear passes with Boost.Graph).
-    // Boost.Graph cannot be interrupted, and the passes take about 1.8 s at 10^6 locations
-    // (articulation points 0.65 s, two dominator trees 1.15 s; docs/results.md): under a time
-    // limit they run only if twice that is left. Otherwise the solver, which watches the
-    // clock, decides alone; the certificates only explain sooner what it proves too.
-    const double certificate_seconds = 1.8e-6 * static_cast<double>(structure.location_count());
-    if (options.time_limit_seconds <= 0 || clock.remaining_seconds() > 2 * certificate_seconds) {
-      for (const auto check : {check_connected, check_biconnected, check_forced_opposing_inputs})
-        if (const auto certificate = check(structure))
-          return unbuildable(*certificate, "certificate");
-    } else {
-      skipped_certificates = true;
+    // 3. Where neither greedy found a map: the full certificates (only now: they cost a few
+    // linear passes with Boost.Graph). Boost.Graph cannot be interrupted, and the passes take
+    // about 1.8 s at 10^6 locations (articulation points 0.65 s, two dominator trees 1.15 s;
+    // docs/results.md): under a time limit they run only if twice that is left. Otherwise the
+    // solver, which watches the clock, decides alone; the certificates only explain sooner
+    // what it proves too.
+    if (!greedy_found) {
+      const double certificate_seconds = 1.8e-6 * static_cast<double>(structure.location_count());
+      if (options.time_limit_seconds <= 0 || clock.remaining_seconds() > 2 * certificate_seconds) {
+        for (const auto check : {check_connected, check_biconnected, check_forced_opposing_inputs})
+          if (const auto certificate = check(structure))
+            return unbuildable(*certificate, "certificate");
+      } else {
+        skipped_certificates = true;
+      }
+    }
+
+    // The default objective: the maps of the greedy phases and, on small structures, of the
+    // CSP compilers and the solver, compared by their estimated construction time. Where no
+    // greedy map exists, the solver's map comes from phase 4, which solves that same instance
+    // (with the same phases) without the candidates' short limit: it is not solved twice.
+    const bool ask_csp_candidates =
+        for_construction && structure.location_count() <= csp_candidate_limit;
+    std::vector<Candidate> candidates;
+    if (for_construction) {
+      if (greedy.status == CompileStatus::map)
+        candidates.push_back({"bfd_planar", std::move(greedy)});
+      if (patient.status == CompileStatus::map)
+        candidates.push_back({"greedy", std::move(patient)});
+      if (ask_csp_candidates)
+        for (const auto& [name, make] : csp_candidates) {
+          if (!greedy_found && std::string_view(name) == "sat") continue;
+          CompileResult found = make()->compile(structure, csp_candidate_options(options, clock));
+          if (found.status == CompileStatus::map) candidates.push_back({name, std::move(found)});
+        }
+      if (greedy_found) return faster_to_build(structure, std::move(candidates));
     }
 
     // 4. The face encoding on CaDiCaL decides the rest, within the limits.
@@ -250,7 +259,11 @@ class ExactCompiler final : public Compiler {
     result.statistics.nodes += greedy.statistics.nodes + patient.statistics.nodes;
     if (skipped_certificates)
       result.statistics.extra.emplace_back("certificates_skipped_for_time", 1);
-    return result;
+    if (result.status == CompileStatus::unbuildable || !ask_csp_candidates) return result;
+    // The solver's map (if it found one in time) competes with the CSP compilers' maps.
+    if (result.status == CompileStatus::map) candidates.push_back({"sat", std::move(result)});
+    if (candidates.empty()) return result;
+    return faster_to_build(structure, std::move(candidates));
   }
 };
 

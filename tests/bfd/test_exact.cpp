@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -43,11 +44,20 @@ bfd::RemovalSearchOutcome search(const Structure& s, const bfd::RemovalSearchOpt
 // Whether the search may run at all: it needs connected exits-first disassembly (certificates).
 bool search_applies(const Structure& s) { return !check_exits(s) && !check_biconnected(s) && !check_connected(s); }
 
-std::string check_against_oracle(const Structure& s) {
+// The verdicts of exact (with the given objective), sat and both CSP compilers against the
+// brute-force oracle, and the removal-order search's where it applies. The objective changes
+// which map exact returns, never its verdict.
+enum class ExactObjective { construction, any };
+std::string check_against_oracle(const Structure& s,
+                                 ExactObjective objective = ExactObjective::construction) {
   const bool buildable = brute_force_map(s).has_value();
   const CompileStatus expected = buildable ? CompileStatus::map : CompileStatus::unbuildable;
+  CompileOptions exact_options;
+  if (objective == ExactObjective::any) exact_options.parameters["objective"] = "any";
   for (const char* name : {"exact", "sat", "edge-csp", "location-csp"}) {
-    const CompileResult r = run_compiler(compiler(name), s);
+    const CompileResult r = run_compiler(compiler(name), s,
+                                         std::string_view(name) == "exact" ? exact_options
+                                                                           : CompileOptions{});
     if (r.status != expected)
       return fmt::format("{} says {}, the oracle {}, for\n{}", name, to_string(r.status),
                          to_string(expected), format_structure(s));
@@ -167,6 +177,33 @@ TEST_CASE("exact's default objective returns the candidate map estimated to buil
   CHECK(estimate(*chosen.map) < estimate(*first.map));
 }
 
+TEST_CASE("where both greedy phases get stuck, exact's default objective compares the CSP "
+          "compilers' maps with the solver's", "[exact]") {
+  // The first buildable random 4 x 4 structure (seed 7) on which neither Alg. 1 nor the
+  // farthest-first greedy finds a map: the solver's map then comes from exact's last phase.
+  Random random(7);
+  std::optional<Structure> stuck;
+  for (int round = 0; round < 20000 && !stuck; ++round) {
+    Structure s = random_structure(random, 4, 4, round % 2 == 0 ? 0 : 6);
+    if (!brute_force_map(s)) continue;
+    if (bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::breadth_first).map) continue;
+    if (bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::farthest_from_start).map) continue;
+    stuck = std::move(s);
+  }
+  REQUIRE(stuck);
+  INFO(format_structure(*stuck));
+  const CompileResult chosen = run_compiler(compiler("exact"), *stuck);
+  REQUIRE(chosen.status == CompileStatus::map);
+  CHECK(validate_map(*stuck, *chosen.map).valid());
+  CHECK(extra_value(chosen, "estimated_steps_sat") > 0);
+  CHECK(extra_value(chosen, "estimated_steps_greedy") < 0);
+  CompileOptions any;
+  any.parameters["objective"] = "any";
+  const CompileResult first = run_compiler(compiler("exact"), *stuck, any);
+  REQUIRE(first.status == CompileStatus::map);
+  CHECK(extra_value(first, "estimated_steps_sat") < 0);
+}
+
 // The exhaustive class of the CSP compilers' tests (tests/termes/test_csp_compilers.cpp): every
 // 3x3 grid with heights 1..3, the start at (0,0) and a single exit anywhere else, plus the start
 // on a side or in the centre with the corner exits that can be buildable (216,513 structures).
@@ -185,7 +222,9 @@ TEST_CASE("exact agrees with the oracle and both CSP compilers on every 3x3 with
         for (Index i = 0; i < 9; ++i, rest /= 3) s.set_height(i, static_cast<Height>(1 + rest % 3));
         s.set_start(s.index(start));
         s.add_exit(s.index(exit));
-        const std::string problem = check_against_oracle(s);
+        // Every 3x3 structure: the verdict is what is checked, so exact returns its first map
+        // (its default objective is exercised by the random cross-checks below).
+        const std::string problem = check_against_oracle(s, ExactObjective::any);
         if (!problem.empty()) FAIL(problem);
         searched += search_applies(s);
         ++structures;
