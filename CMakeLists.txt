@@ -15,6 +15,7 @@ option(TERMES_WERROR "Treat compiler warnings as errors" OFF)
 option(TERMES_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TERMES_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see the fuzz preset)" OFF)
 option(TERMES_PYTHON "Build the Python module `termes` (pybind11; see docs/python.md)" ON)
+option(TERMES_MIMALLOC "Link termes and termes-bench with mimalloc (Debian libmimalloc-dev) in place of glibc's malloc" ON)
 
 # The Python module is a shared object that links the static libraries of the project, so
 # their code must be position independent.
@@ -40,6 +41,13 @@ find_package(NLopt REQUIRED)
 # CaDiCaL (Debian libcadical-dev) ships a static library and one header, no CMake package.
 find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
 find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
+# mimalloc replaces malloc in the programs that compile structures: CaDiCaL allocates every
+# clause and every watch list on its own, and glibc's per-block overhead and scattered freed
+# blocks cost about 15% of the peak memory at 10^6 locations, and time (docs/results.md, "The
+# sat compiler"). Off in the sanitizer presets, whose runtimes replace malloc themselves.
+if(TERMES_MIMALLOC)
+  find_package(mimalloc 2 REQUIRED)
+endif()
 add_library(CaDiCaL::cadical UNKNOWN IMPORTED)
 set_target_properties(CaDiCaL::cadical PROPERTIES IMPORTED_LOCATION ${CADICAL_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${CADICAL_INCLUDE_DIR})

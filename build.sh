@@ -11,7 +11,7 @@ cd "$(dirname "$0")"
 # Debian 12 packages the project needs (build tools, libraries, gnuplot for the plots, and
 # pybind11 with Debian's python3, numpy, networkx and pytest for the Python module of python/).
 packages=(build-essential cmake libboost-graph-dev libeigen3-dev catch2 libfmt-dev libcli11-dev
-          nlohmann-json3-dev libnlopt-cxx-dev libcadical-dev gnuplot-nox
+          nlohmann-json3-dev libnlopt-cxx-dev libcadical-dev libmimalloc-dev gnuplot-nox
           pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-networkx)
 
 # What ./build.sh sanitizers needs on top: clang++ with libFuzzer and the sanitizer runtimes,
