@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -181,23 +182,24 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   const auto encode_begin = std::chrono::steady_clock::now();
   clock.report("encoding", 0, 0);
   MapSatEncoding encoding(structure, encoding_options(options));
-  SatSolver solver(&clock);
-  solver.configure(parameter(options, "configuration", "default",
+  // Owned through a pointer so that it can be freed before an explanation builds its own.
+  auto solver = std::make_unique<SatSolver>(&clock);
+  solver->configure(parameter(options, "configuration", "default",
                              {"default", "plain", "sat", "unsat"}));
   // The seed of CaDiCaL's random choices (its random walks when it rephases): seed S is
   // CaDiCaL's seed S - 1, so that the default seed 1 is CaDiCaL's own default 0.
-  solver.set_option("seed", static_cast<int>((options.seed - 1) % (std::uint64_t{1} << 31)));
-  apply_cadical_options(solver, parameter(options, "cadical", "", {}));
-  solver.reserve(encoding.variable_count());
-  if (!encoding.write(solver, &clock)) {
+  solver->set_option("seed", static_cast<int>((options.seed - 1) % (std::uint64_t{1} << 31)));
+  apply_cadical_options(*solver, parameter(options, "cadical", "", {}));
+  solver->reserve(encoding.variable_count());
+  if (!encoding.write(*solver, &clock)) {
     result.status = CompileStatus::undecided;
     result.reason = clock.reason() + " while writing the SAT encoding";
     return result;
   }
   // After the clauses: CaDiCaL forgets the phases of variables that no clause has used yet.
   if (phases == "away-from-start" || (phases == "hints" && hints.removal_order.empty()))
-    set_away_from_start_phases(structure, encoding, solver);
-  if (phases == "hints") set_hint_phases(structure, encoding, solver, hints.removal_order);
+    set_away_from_start_phases(structure, encoding, *solver);
+  if (phases == "hints") set_hint_phases(structure, encoding, *solver, hints.removal_order);
   const double encode_seconds = seconds_since(encode_begin);
   const std::uint64_t encoded_peak_rss_kb = peak_rss_kb();
 
@@ -205,12 +207,12 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   std::uint64_t cuts = 0;
   SatSolver::Outcome outcome;
   for (;;) {
-    outcome = solver.solve();
+    outcome = solver->solve();
     if (outcome != SatSolver::Outcome::satisfiable) break;
-    Map map = encoding.decode([&](Literal l) { return solver.value(l); });
+    Map map = encoding.decode([&](Literal l) { return solver->value(l); });
     if (!encoding.roles_on_outer_face())
       if (const auto cycle = find_cycle(structure, map)) {
-        solver.add_clause(encoding.cycle_cut(*cycle));
+        solver->add_clause(encoding.cycle_cut(*cycle));
         ++cuts;
         continue;
       }
@@ -220,12 +222,12 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   }
   const double solve_seconds = seconds_since(solve_begin);
   auto& stats = result.statistics;
-  stats.nodes = solver.conflicts();
-  stats.failures = solver.conflicts();
+  stats.nodes = solver->conflicts();
+  stats.failures = solver->conflicts();
   stats.extra = {{"variables", encoding.variable_count()},
                  {"clauses", static_cast<double>(encoding.clause_count())},
                  {"faces", static_cast<double>(encoding.face_count())},
-                 {"conflicts", static_cast<double>(solver.conflicts())},
+                 {"conflicts", static_cast<double>(solver->conflicts())},
                  {"cycle_cuts", static_cast<double>(cuts)},
                  {"encode_seconds", encode_seconds},
                  {"encoded_peak_rss_kb", static_cast<double>(encoded_peak_rss_kb)},
@@ -234,7 +236,7 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
     result.status = CompileStatus::undecided;
     result.reason = fmt::format(
         "{} while the SAT solver searched ({} variables, {} clauses, {} conflicts)",
-        clock.reason(), encoding.variable_count(), encoding.clause_count(), solver.conflicts());
+        clock.reason(), encoding.variable_count(), encoding.clause_count(), solver->conflicts());
     return result;
   }
   if (outcome == SatSolver::Outcome::unsatisfiable) {
@@ -243,8 +245,11 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
         "no map exists: the face encoding of Properties 1-5 ({} variables, {} clauses{}) is "
         "unsatisfiable (CaDiCaL, {} conflicts)",
         encoding.variable_count(), encoding.clause_count(),
-        cuts ? fmt::format(", {} cycle cuts", cuts) : "", solver.conflicts());
+        cuts ? fmt::format(", {} cycle cuts", cuts) : "", solver->conflicts());
     stats.extra.emplace_back("decided_by_sat", 1);
+    // The explanation's solver, with a selector per location, needs more memory than this
+    // one (at 10^6 locations about 1.4 times): free this one first.
+    solver.reset();
     if (options.explanation_seconds > 0) {
       CompileOptions budget = options;
       budget.time_limit_seconds = options.explanation_seconds;
