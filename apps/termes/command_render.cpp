@@ -1,14 +1,28 @@
-// `termes render STRUCTURE [MAP.json] [--compiler NAME] [--format ascii|svg] [--output FILE]`.
+// `termes render STRUCTURE [MAP.json] [--compiler NAME] [--format ascii|svg|iso] [--output FILE]`;
+// an --output ending in .png is converted from the SVG by rsvg-convert (docs/visual.md).
 #include <algorithm>
 #include <chrono>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <iostream>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
 
 #include "bfd/registry.hpp"
 #include "command.hpp"
 #include "front_end.hpp"
 #include "termes/construction_quality.hpp"
+#include "termes/input_error.hpp"
 #include "termes/map_json.hpp"
 #include "termes/render.hpp"
+#include "termes/render_iso.hpp"
 #include "termes/structure_format.hpp"
 #include "termes/validator.hpp"
 
@@ -26,12 +40,52 @@ struct RenderCommandOptions {
   bool quiet = false;
   StructureInputOptions input;
 };
+
+bool names_png(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string extension = path.substr(path.size() - 4);
+  for (char& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return extension == ".png";
+}
+
+// Writes the SVG document `svg` as a PNG file through rsvg-convert (Debian librsvg2-bin), which
+// draws SVG faithfully and quickly; the SVG goes through a temporary file. Throws InputError
+// (exit 2) if rsvg-convert is missing or fails.
+void write_png(const std::string& path, const std::string& svg) {
+  char temporary[] = "/tmp/termes-render-XXXXXX.svg";
+  const int descriptor = mkstemps(temporary, 4);
+  if (descriptor < 0)
+    throw InputError(path, 0, 0, "cannot create a temporary SVG file in /tmp to convert to PNG");
+  close(descriptor);
+  struct RemoveTemporary {
+    const char* name;
+    ~RemoveTemporary() { std::remove(name); }
+  } remove_temporary{temporary};
+  std::ofstream(temporary, std::ios::binary) << svg;
+  std::string program = "rsvg-convert", format_flag = "--format=png",
+              output_flag = "--output=" + path;
+  char* arguments[] = {program.data(), format_flag.data(), output_flag.data(), temporary, nullptr};
+  pid_t child = 0;
+  if (const int error = posix_spawnp(&child, program.c_str(), nullptr, nullptr, arguments, environ);
+      error != 0)
+    throw InputError(path, 0, 0,
+                     fmt::format("writing PNG needs the program rsvg-convert (Debian package "
+                                 "librsvg2-bin): {}; or write an .svg file instead",
+                                 std::strerror(error)));
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw InputError(path, 0, 0, "rsvg-convert could not convert the SVG to PNG (its message is above)");
+}
 }  // namespace
 
 Command add_render_command(CLI::App& parent) {
   auto options = std::make_shared<RenderCommandOptions>();
   CLI::App* app = parent.add_subcommand(
-      "render", "Draw a structure, and its map if given, as ASCII art or SVG");
+      "render",
+      "Draw a structure, and its map if given, as ASCII art, SVG, or an isometric 3-D SVG "
+      "(iso); PNG too (docs/visual.md)");
   app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for stdin)")
       ->required();
   app->add_option("MAP", options->map_path, "map file (termes-map/1 JSON)");
@@ -40,10 +94,14 @@ Command add_render_command(CLI::App& parent) {
                   "(marked *) and why (on standard error)")
       ->check(CLI::IsMember(builtin_compilers().names()))
       ->excludes(app->get_option("MAP"));
-  app->add_option("--format", options->format, "ascii or svg")
-      ->check(CLI::IsMember({"ascii", "svg"}))
+  app->add_option("--format", options->format,
+                  "ascii, svg (flat, heights as shades) or iso (isometric 3-D SVG: bricks stacked per "
+                  "location, or a height-coloured surface beyond 40 x 40)")
+      ->check(CLI::IsMember({"ascii", "svg", "iso"}))
       ->capture_default_str();
-  app->add_option("--output", options->output, "write here instead of standard output");
+  app->add_option("--output", options->output,
+                  "write here instead of standard output; a name ending in .png (with --format svg "
+                  "or iso) writes a PNG picture, converted by rsvg-convert");
   app->add_option("--time-limit", options->time_limit,
                   "with --compiler: seconds for the whole command, reading and drawing included; 0 "
                   "means no limit")
@@ -62,6 +120,10 @@ Command add_render_command(CLI::App& parent) {
   return {app, [options] {
             const auto started = std::chrono::steady_clock::now();
             check_output_path(options->output);
+            const bool png = names_png(options->output);
+            if (png && options->format == "ascii")
+              throw InputError(options->output, 0, 0,
+                               "a .png output needs --format svg or --format iso; ASCII is text");
             options->input.quiet = options->quiet;
             if (options->compiler.empty() && (options->time_limit > 0 || options->memory_limit_mb > 0))
               throw std::invalid_argument("--time-limit and --memory-limit apply to --compiler");
@@ -101,9 +163,19 @@ Command add_render_command(CLI::App& parent) {
                 if (!compiled->reason.empty()) std::cerr << compiled->reason << '\n';
               }
             }
-            write_output(options->output, options->format == "svg"
-                                              ? render_svg(structure, render)
-                                              : render_ascii(structure, render));
+            if (options->format == "iso" && render.map && !iso_layout(structure).arrows &&
+                !options->quiet)
+              std::cerr << fmt::format(
+                  "note: the map's arrows are left out of the isometric picture: the top faces "
+                  "are only {} pixels wide at {} x {}; --format svg draws them\n",
+                  iso_layout(structure).tile_width, structure.rows(), structure.cols());
+            const std::string picture = options->format == "svg"   ? render_svg(structure, render)
+                                        : options->format == "iso" ? render_iso_svg(structure, render)
+                                                                   : render_ascii(structure, render);
+            if (png)
+              write_png(options->output, picture);
+            else
+              write_output(options->output, picture);
             if (render.map) {
               const ValidationReport report = validate_map(structure, *render.map);
               if (!options->quiet) {
