@@ -221,6 +221,7 @@ class Construction {
       robot.at = s_.start();
       robot.carrying = true;
       occupant_[robot.at] = r;
+      report(SimulationAction::Kind::enter, r, robot.at, robot.at, false);
       return true;
     }
     const Index x = robot.at;
@@ -230,12 +231,14 @@ class Construction {
       --bricks_left_;
       ++result_.bricks_attached;
       last_attachment_step_ = result_.steps;
+      report(SimulationAction::Kind::attach, r, x, x, true);
       if (bricks_left_ > 0) replan_if_due();
       return true;
     }
     if (s_.is_exit(x)) {
       ++result_.trips;
       if (robot.carrying) ++result_.wasted_trips;
+      report(SimulationAction::Kind::leave, r, x, x, robot.carrying);
       occupant_[x] = no_robot;
       robot = Robot{};
       return true;
@@ -259,7 +262,13 @@ class Construction {
     occupant_[x] = no_robot;
     occupant_[chosen] = r;
     robot.at = chosen;
+    report(SimulationAction::Kind::move, r, x, chosen, robot.carrying);
     return true;
+  }
+
+  void report(SimulationAction::Kind kind, std::uint32_t r, Index from, Index to,
+              bool carrying) const {
+    if (options_.on_action) options_.on_action({kind, result_.steps, r, from, to, carrying});
   }
 
   // Whether some robot has an action for some outcome of the random choices. If not, and the

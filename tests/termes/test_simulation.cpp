@@ -201,3 +201,68 @@ TEST_CASE("the step limit stops a long construction", "[simulation]") {
   CHECK(result.steps == 10);
   CHECK_THROWS_AS(simulate_construction(g.structure, Map(3, 3), options), std::invalid_argument);
 }
+
+TEST_CASE("watching the actions changes nothing, and the actions rebuild the run",
+          "[simulation][replay]") {
+  const GeneratedStructure g = generate(Family::random_buildable, {7, 4, 3});
+  const Structure& s = g.structure;
+  SimulationOptions options;
+  options.robots = 4;
+  options.seed = 9;
+  const SimulationResult unwatched = simulate_construction(s, *g.witness, options);
+  std::vector<SimulationAction> actions;
+  options.on_action = [&](const SimulationAction& action) { actions.push_back(action); };
+  const SimulationResult watched = simulate_construction(s, *g.witness, options);
+  require_built_exactly(s, watched);
+  CHECK(watched.steps == unwatched.steps);
+  CHECK(watched.trips == unwatched.trips);
+  CHECK(watched.wasted_trips == unwatched.wasted_trips);
+  CHECK(watched.robot_locations == unwatched.robot_locations);
+
+  // Replaying the actions gives the run's heights, trips, wasted trips and robot locations.
+  std::vector<Height> heights(s.cell_count(), 0);
+  std::vector<Index> at(options.robots, no_index);
+  std::vector<bool> carrying(options.robots, false);
+  std::uint64_t trips = 0, wasted = 0, last_step = 0;
+  for (const SimulationAction& action : actions) {
+    REQUIRE(action.step >= last_step);
+    REQUIRE(action.step <= watched.steps);
+    last_step = action.step;
+    const std::uint32_t r = action.robot;
+    REQUIRE(r < options.robots);
+    REQUIRE(carrying[r] == action.carried_brick);
+    switch (action.kind) {
+      case SimulationAction::Kind::enter:
+        REQUIRE(at[r] == no_index);
+        REQUIRE(action.to == s.start());
+        at[r] = s.start();
+        carrying[r] = true;
+        break;
+      case SimulationAction::Kind::move: {
+        REQUIRE(action.from == at[r]);
+        const bool neighbours = std::any_of(all_directions.begin(), all_directions.end(),
+                                            [&](Direction d) { return s.neighbour(at[r], d) == action.to; });
+        REQUIRE(neighbours);
+        at[r] = action.to;
+        break;
+      }
+      case SimulationAction::Kind::attach:
+        REQUIRE(action.to == at[r]);
+        ++heights[at[r]];
+        carrying[r] = false;
+        break;
+      case SimulationAction::Kind::leave:
+        REQUIRE(s.is_exit(at[r]));
+        ++trips;
+        wasted += carrying[r];
+        at[r] = no_index;
+        carrying[r] = false;
+        break;
+    }
+  }
+  CHECK(last_step == watched.steps);  // the last brick is attached in the last step
+  CHECK(heights == watched.heights);
+  CHECK(trips == watched.trips);
+  CHECK(wasted == watched.wasted_trips);
+  CHECK(at == watched.robot_locations);
+}

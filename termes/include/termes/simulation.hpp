@@ -38,6 +38,23 @@ struct SimulationProgress {
   std::uint64_t bricks_total = 0;
 };
 
+// One action that changed the state of a construction, as SimulationOptions::on_action reports
+// it; the events of a run replay it exactly (termes/replay.hpp records them).
+struct SimulationAction {
+  enum class Kind : std::uint8_t {
+    enter,   // the robot entered at the start, carrying a brick
+    move,    // it walked from `from` to `to`, a neighbouring location
+    attach,  // it attached its brick at `to`
+    leave,   // it left at the exit `to`
+  };
+  Kind kind = Kind::enter;
+  std::uint64_t step = 0;   // from 1
+  std::uint32_t robot = 0;  // from 0
+  Index from = no_index;    // move: where the robot was; otherwise the same as `to`
+  Index to = no_index;
+  bool carried_brick = false;  // before the action; on leaving, a wasted trip
+};
+
 // Which robots the spacing rule keeps a robot away from.
 enum class SpacingRule {
   // A robot does not move onto or next to a robot that is ahead of it: at a later location in a
@@ -73,6 +90,9 @@ struct SimulationOptions {
   // never.
   std::uint64_t replan_every_bricks = 0;
   std::function<bool(std::span<const Height> heights, Map& map)> replan;
+  // Called for every action that changes the state, in the order robots act; may be empty.
+  // Watching changes nothing: the same seed gives the same run with or without it.
+  std::function<void(const SimulationAction&)> on_action;
 };
 
 enum class SimulationOutcome {
