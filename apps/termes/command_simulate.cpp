@@ -1,10 +1,14 @@
-// `termes simulate STRUCTURE MAP.json [--robots N] [--runs K] [--seed S]`: builds the structure
-// with simulated robots (Sec. 8) and prints per run the steps to completion, then their
-// mean/min/max (docs/guide.md). Exit 0 every run completed; 1 some run deadlocked or
-// reached the step limit; 2 bad input.
+// `termes simulate STRUCTURE MAP.json [--robots N] [--runs K] [--seed S] [--replay FILE.html
+// [--compare MAP2.json]]`: builds the structure with simulated robots (Sec. 8) and prints per
+// run the steps to completion, then their mean/min/max (docs/guide.md); --replay writes an
+// animated replay of the first run, beside the same run along MAP2 with --compare
+// (docs/visual.md). Exit 0 every run completed; 1 some run deadlocked or reached the step
+// limit; 2 bad input.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -14,6 +18,7 @@
 #include "input_deadline.hpp"
 #include "structure_and_map_input.hpp"
 #include "termes/probability_check.hpp"
+#include "termes/replay.hpp"
 #include "termes/simulation.hpp"
 #include "termes/validator.hpp"
 
@@ -36,19 +41,21 @@ struct SimulateCommandOptions {
   bool warn_probabilities = false;
   std::string spacing = to_string(SpacingRule::yield_to_robots_ahead);
   bool quiet = false;
+  std::string replay_path;
+  std::string compare_map_path;
 };
 
 // Refuses (exit 2) probabilities robots cannot follow, or warns with --warn-probabilities; says
 // when there are none and the uniform ones of Sec. 8's baseline are used instead.
-void check_map_probabilities(const SimulateCommandOptions& options, const Structure& structure,
-                             const Map& map) {
+void check_map_probabilities(const SimulateCommandOptions& options, const std::string& map_path,
+                             const Structure& structure, const Map& map) {
   if (options.uniform) return;
   if (!map.has_probabilities()) {
     if (!options.quiet)
       std::cerr << fmt::format(
           "note: {} has no transition probabilities, so every traversable child is equally "
           "likely; `termes optimize` computes probabilities that build faster\n",
-          options.map_path);
+          map_path);
     return;
   }
   ProbabilityCheckOptions check;
@@ -58,16 +65,58 @@ void check_map_probabilities(const SimulateCommandOptions& options, const Struct
   if (options.warn_probabilities) {
     if (options.quiet) return;
     for (const std::string& line : report.lines())
-      std::cerr << fmt::format("warning: {}: {}\n", options.map_path, line);
-    std::cerr << fmt::format("warning: {}: {}; simulating anyway\n", options.map_path,
+      std::cerr << fmt::format("warning: {}: {}\n", map_path, line);
+    std::cerr << fmt::format("warning: {}: {}; simulating anyway\n", map_path,
                              report.summary());
     return;
   }
-  throw InputError(options.map_path, 0, 0,
+  throw InputError(map_path, 0, 0,
                    fmt::format("{}; {} (`termes validate` lists them all). --uniform ignores the "
                                "map's probabilities, `termes optimize` computes valid ones, "
                                "--warn-probabilities simulates anyway",
                                report.lines(1).front(), report.summary()));
+}
+
+// Warns if the map is not valid (robots may deadlock) and checks its probabilities.
+void check_simulated_map(const SimulateCommandOptions& options, const std::string& map_path,
+                         const Structure& structure, const Map& map) {
+  if (const ValidationReport report = validate_map(structure, map);
+      !report.valid() && !options.quiet)
+    std::cerr << fmt::format("warning: {}: {}; the construction may deadlock\n", map_path,
+                             report.summary());
+  check_map_probabilities(options, map_path, structure, map);
+}
+
+// The title of a run's panel in the replay: the map's file name and the probabilities used.
+std::string replay_label(const SimulateCommandOptions& options, const std::string& map_path,
+                         const Map& map) {
+  const std::string name = std::filesystem::path(map_path).filename().string();
+  if (options.uniform) return name + ": uniform probabilities (--uniform)";
+  return name + (map.has_probabilities() ? ": the map's probabilities"
+                                         : ": uniform probabilities (the map has none)");
+}
+
+// The --compare run: the first run's seed and options along the other map, recorded for the
+// replay; its result on standard error, as the CSV row of a run would give it.
+ReplayRun simulate_comparison(const SimulateCommandOptions& options, const Structure& structure,
+                              const Map& map, SimulationOptions simulation,
+                              std::chrono::steady_clock::time_point started) {
+  simulation.seed = options.seed;
+  simulation.progress = nullptr;
+  if (options.time_limit > 0)
+    simulation.time_limit_seconds = std::max(
+        1e-9, options.time_limit -
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  ReplayRecorder recorder(structure);
+  simulation.on_action = recorder.callback();
+  const SimulationResult result = simulate_construction(structure, map, simulation);
+  std::cerr << fmt::format("compare: {}: seed {}, {}, {} steps, {} trips, {} wasted trips\n",
+                           options.compare_map_path, simulation.seed, to_string(result.outcome),
+                           result.steps, result.trips, result.wasted_trips);
+  if (!options.quiet && !result.deadlock_report.empty())
+    std::cerr << fmt::format("compare: {}", result.deadlock_report);
+  return {replay_label(options, options.compare_map_path, map), result,
+          recorder.events(result.steps)};
 }
 
 }  // namespace
@@ -118,6 +167,16 @@ Command add_simulate_command(CLI::App& parent) {
           {to_string(SpacingRule::yield_to_robots_ahead), to_string(SpacingRule::strict)}))
       ->capture_default_str();
   app->add_flag("--quiet", options->quiet, "no progress display and no deadlock reports");
+  CLI::Option* replay =
+      app->add_option("--replay", options->replay_path,
+                      "write an animated replay of the first run to this HTML file: one "
+                      "self-contained page, the structure growing brick by brick and the robots "
+                      "moving (docs/visual.md)");
+  app->add_option("--compare", options->compare_map_path,
+                  "with --replay: also build along this map of the same structure (same seed and "
+                  "options; e.g. MAP without and MAP2 with optimised probabilities) and show both "
+                  "side by side; its result goes to standard error")
+      ->needs(replay);
   return {app, [options] {
             const auto started = std::chrono::steady_clock::now();
             InputDeadline input_deadline(started, options->time_limit,
@@ -126,11 +185,14 @@ Command add_simulate_command(CLI::App& parent) {
                 read_structure_and_map(options->structure_path, options->map_path);
             const Structure& structure = input.structure;
             const MapFile& map_file = input.map_file;
-            if (const ValidationReport report = validate_map(structure, map_file.map);
-                !report.valid() && !options->quiet)
-              std::cerr << fmt::format("warning: {}: {}; the construction may deadlock\n",
-                                       options->map_path, report.summary());
-            check_map_probabilities(*options, structure, map_file.map);
+            check_output_path(options->replay_path);
+            check_simulated_map(*options, options->map_path, structure, map_file.map);
+            std::optional<MapFile> compared;
+            if (!options->compare_map_path.empty()) {
+              compared = read_map_file(options->compare_map_path);
+              require_same_structure(*compared, structure, options->compare_map_path);
+              check_simulated_map(*options, options->compare_map_path, structure, compared->map);
+            }
             input_deadline.disarm();  // the simulation looks at the rest of the limit itself
 
             SimulationOptions simulation;
@@ -157,6 +219,7 @@ Command add_simulate_command(CLI::App& parent) {
 
             std::cout << "run,seed,outcome,steps,trips,wasted_trips\n";
             std::vector<std::uint64_t> completed_steps;
+            std::vector<ReplayRun> replay_runs;
             bool timed_out = false;
             for (run = 1; run <= options->runs; ++run) {
               simulation.seed = options->seed + run - 1;
@@ -170,8 +233,14 @@ Command add_simulate_command(CLI::App& parent) {
                 }
                 simulation.time_limit_seconds = options->time_limit - used;
               }
+              ReplayRecorder recorder(structure);
+              const bool recorded = run == 1 && !options->replay_path.empty();
+              simulation.on_action = recorded ? recorder.callback() : nullptr;
               const SimulationResult result =
                   simulate_construction(structure, map_file.map, simulation);
+              if (recorded)
+                replay_runs.push_back({replay_label(*options, options->map_path, map_file.map),
+                                       result, recorder.events(result.steps)});
               if (show_progress) std::fprintf(stderr, "\r\033[K");
               std::cout << fmt::format("{},{},{},{},{},{}\n", run, simulation.seed,
                                        to_string(result.outcome), result.steps, result.trips,
@@ -182,6 +251,27 @@ Command add_simulate_command(CLI::App& parent) {
                 completed_steps.push_back(result.steps);
               else if (!options->quiet && !result.deadlock_report.empty())
                 std::cerr << fmt::format("run {}: {}", run, result.deadlock_report);
+            }
+            bool comparison_incomplete = false;
+            if (compared && !replay_runs.empty()) {
+              ReplayRun comparison = simulate_comparison(*options, structure, compared->map,
+                                                         simulation, started);
+              comparison_incomplete = comparison.result.outcome != SimulationOutcome::completed;
+              timed_out |= comparison.result.outcome == SimulationOutcome::time_limit;
+              replay_runs.push_back(std::move(comparison));
+            }
+            if (!replay_runs.empty()) {
+              const std::string page = replay_html(
+                  structure, replay_runs,
+                  fmt::format("{}: {} robots, seed {}",
+                              std::filesystem::path(options->structure_path).filename().string(),
+                              options->robots, options->seed));
+              write_output(options->replay_path, page);
+              if (!options->quiet)
+                std::cerr << fmt::format("replay: {} ({:.0f} KB, {} run{}, {} steps)\n",
+                                         options->replay_path, page.size() / 1024.0,
+                                         replay_runs.size(), replay_runs.size() > 1 ? "s" : "",
+                                         replay_runs.front().result.steps);
             }
             // The summary goes to standard error, so that standard output stays one CSV.
             if (completed_steps.empty()) {
@@ -196,7 +286,7 @@ Command add_simulate_command(CLI::App& parent) {
                 *std::min_element(completed_steps.begin(), completed_steps.end()),
                 *std::max_element(completed_steps.begin(), completed_steps.end()),
                 completed_steps.size(), options->runs, options->robots);
-            if (completed_steps.size() == options->runs) return exit_ok;
+            if (completed_steps.size() == options->runs && !comparison_incomplete) return exit_ok;
             return timed_out ? exit_undecided : exit_incomplete;
           }};
 }
