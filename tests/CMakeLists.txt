@@ -15,7 +15,7 @@ function(termes_add_test_executable name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests)
 endfunction()
 
-foreach(folder csp termes bfd apps)
+foreach(folder csp termes bfd apps browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

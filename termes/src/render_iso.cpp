@@ -184,6 +184,7 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
     return n == no_index ? Height{0} : s.height(n);
   };
   const double mark_width = std::max(1.5, layout.tile_width / 14.0);
+  const double arrow_width = std::max(1.2, layout.tile_width / 28.0);
   // Painter's order: back to front by row + column; cells on one such diagonal do not overlap.
   for (std::uint64_t diagonal = 0; diagonal + 1 < std::uint64_t{s.rows()} + s.cols(); ++diagonal) {
     const std::uint32_t first_row =
@@ -234,14 +235,14 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
           const Index n = s.neighbour(i, d);
           if (n == no_index || !options.map->points(i, n)) continue;
           const auto [dr, dc] = step_of(d);
-          const Point from = at(r + 0.5 + 0.2 * dr, c + 0.5 + 0.2 * dc, h);
-          const Point to = at(r + 0.5 + 0.45 * dr, c + 0.5 + 0.45 * dc, h);
+          const Point from = at(r + 0.5 + 0.12 * dr, c + 0.5 + 0.12 * dc, h);
+          const Point to = at(r + 0.5 + 0.47 * dr, c + 0.5 + 0.47 * dc, h);
           const bool steep = !s.traversable(i, n);
           out += fmt::format(
               "<line class=\"{}\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" "
               "stroke-width=\"{}\"{} marker-end=\"url(#{})\"/>",
               steep ? "steep" : "step", number(from.x), number(from.y), number(to.x), number(to.y),
-              steep ? "#c0392b" : "#1f4e99", number(mark_width), steep ? " stroke-dasharray=\"3,2\"" : "",
+              steep ? "#c0392b" : "#1f4e99", number(arrow_width), steep ? " stroke-dasharray=\"3,2\"" : "",
               steep ? "steep-arrow" : "arrow");
         }
       if ((s.is_start(i) || s.is_exit(i)) && layout.tile_width >= 16) {
