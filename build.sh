@@ -8,11 +8,14 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# Debian 12 packages the project needs (build tools, libraries, gnuplot for the plots, and
-# pybind11 with Debian's python3, numpy, networkx and pytest for the Python module of python/).
+# Debian 12 packages the project needs (build tools, libraries, gnuplot for the plots,
+# pybind11 with Debian's python3, numpy, networkx and pytest for the Python module of python/,
+# rsvg-convert for `termes render --output FILE.png`, and Chromium, in which the browser test
+# checks the replay page and the isometric pictures; docs/visual.md).
 packages=(build-essential cmake libboost-graph-dev libeigen3-dev catch2 libfmt-dev libcli11-dev
           nlohmann-json3-dev libnlopt-cxx-dev libcadical-dev gnuplot-nox
-          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-networkx)
+          pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-networkx
+          librsvg2-bin chromium)
 
 # What ./build.sh sanitizers needs on top: clang++ with libFuzzer and the sanitizer runtimes,
 # and llvm-symbolizer for readable stack traces.

@@ -94,8 +94,11 @@ std::array<double, 2> step_of(Direction d) {
 IsoLayout iso_layout(const Structure& s) {
   IsoLayout layout;
   const std::uint64_t span = std::max<std::uint64_t>(2, std::uint64_t{s.rows()} + s.cols());
-  // About 1000 pixels across; a multiple of 4, so that diamond corners fall on whole pixels.
-  layout.tile_width = static_cast<int>(std::clamp<std::uint64_t>(1000 / span / 4 * 4, 4, 64));
+  // The picture is span * tile_width / 2 pixels wide: about 1000 pixels, but at most 96 pixels a
+  // location, and at least 8 up to 250 cells a side (2000 pixels); a multiple of 4, so that
+  // diamond corners fall on whole pixels.
+  layout.tile_width = static_cast<int>(
+      std::clamp<std::uint64_t>(2000 / span / 4 * 4, span <= 500 ? 8 : 4, 96));
   // Bricks a third as high as a top face is wide (TERMES bricks are flat), but the tallest column
   // no higher than the grid's diamond is tall (and at least 300 pixels).
   const Height highest = std::max<Height>(1, highest_location(s));
@@ -128,7 +131,7 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
                                      highest)
                        : fmt::format("one block per brick; colour: its level, 1 (blue) to {} (red)",
                                      highest));
-  legend.push_back("S (green): the start; E (red): an exit");
+  legend.push_back("green: the start (S), red: an exit (E)");
   if (!highlighted.empty())
     legend.push_back(fmt::format("orange outline: {}", options.highlight_meaning.empty()
                                                             ? std::string("highlighted")
@@ -245,6 +248,14 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
               steep ? "#c0392b" : "#1f4e99", number(arrow_width), steep ? " stroke-dasharray=\"3,2\"" : "",
               steep ? "steep-arrow" : "arrow");
         }
+      if ((s.is_start(i) || s.is_exit(i)) && layout.tile_width < 16) {
+        // Too small for a letter: a pin above the top face, seen over its neighbours.
+        const Point middle = at(r + 0.5, c + 0.5, h);
+        out += fmt::format(
+            "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#333\"/><circle cx=\"{0}\" "
+            "cy=\"{2}\" r=\"5\" fill=\"{3}\" stroke=\"white\"/>",
+            number(middle.x), number(middle.y), number(middle.y - 14), outline);
+      }
       if ((s.is_start(i) || s.is_exit(i)) && layout.tile_width >= 16) {
         const Point middle = at(r + 0.5, c + 0.5, h);
         out += fmt::format(

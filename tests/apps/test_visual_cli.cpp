@@ -77,7 +77,7 @@ TEST_CASE("termes render --format iso refuses what it cannot draw, with exit 2",
   CHECK(nowhere.status == 2);
   CHECK_THAT(nowhere.err, Catch::Contains("does not exist"));
   // A large structure drops the arrows and says so.
-  const termes::GeneratedStructure big = termes::generate(termes::Family::random_buildable, {60, 1, 3});
+  const termes::GeneratedStructure big = termes::generate(termes::Family::random_buildable, {100, 1, 3});
   std::ofstream(scratch.path("big.txt")) << termes::format_structure(big.structure);
   std::ofstream(scratch.path("big.json")) << termes::format_map_json(big.structure, *big.witness);
   const ProgramRun surface = run_termes("render " + scratch.path("big.txt") + " " + scratch.path("big.json") +

@@ -45,18 +45,22 @@ std::vector<DrawnCell> drawn_cells(const std::string& svg) {
 
 }  // namespace
 
-TEST_CASE("iso layout: big bricks on small grids, a surface beyond 40 x 40", "[render][iso]") {
+TEST_CASE("iso layout: big bricks on small grids, a surface beyond 40 x 40, arrows up to 62 x 62", "[render][iso]") {
   const IsoLayout small = iso_layout(generate(Family::flat, {5, 1, 1}).structure);
   CHECK_FALSE(small.surface);
-  CHECK(small.tile_width == 64);
+  CHECK(small.tile_width == 96);
   CHECK(small.arrows);
   const IsoLayout medium = iso_layout(generate(Family::random_buildable, {30, 1, 5}).structure);
   CHECK_FALSE(medium.surface);
-  CHECK(medium.tile_width == 16);
+  CHECK(medium.tile_width == 32);
   CHECK(medium.arrows);
   const IsoLayout large = iso_layout(generate(Family::random_buildable, {41, 1, 5}).structure);
   CHECK(large.surface);
-  CHECK_FALSE(large.arrows);
+  CHECK(large.arrows);
+  const IsoLayout huge = iso_layout(generate(Family::flat, {100, 1, 1}).structure);
+  CHECK(huge.surface);
+  CHECK(huge.tile_width == 8);
+  CHECK_FALSE(huge.arrows);
   // Very tall columns make bricks too thin to outline, whatever the grid.
   CHECK(iso_layout(parse_structure("1S 200E\n", "tall")).surface);
 }

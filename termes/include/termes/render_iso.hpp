@@ -25,7 +25,7 @@ struct IsoLayout {
   int tile_width = 0;       // pixels: width of a location's top face (a diamond half as tall)
   double brick_height = 0;  // pixels: how much one brick raises a column
   // The map's arrows are drawn only where a top face is wide enough to show them (16 pixels,
-  // up to about 30 x 30); `termes render` says when it leaves them out.
+  // up to about 60 x 60); `termes render` says when it leaves them out.
   bool arrows = false;
 };
 IsoLayout iso_layout(const Structure& structure);
