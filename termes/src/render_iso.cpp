@@ -142,7 +142,10 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
     legend.push_back("the map's arrows are left out: the top faces are too small at this size");
 
   const int width = static_cast<int>(std::ceil(std::max(drawing_width, 420.0))) + 2 * margin;
-  const double drawing_top = margin + title_height;
+  // Room above the drawing for the pins of the start and exits.
+  const double pin_radius = std::clamp(layout.tile_width / 7.0, 5.0, 11.0);
+  const double pin_height = 3.5 * pin_radius;
+  const double drawing_top = margin + title_height + pin_height;
   const int legend_top = static_cast<int>(std::ceil(drawing_top + drawing_height)) + 12;
   const int height = legend_top + static_cast<int>(legend.size()) * legend_line + margin;
   const Projection at(layout, margin + (width - 2 * margin - drawing_width) / 2 + s.rows() * half,
@@ -248,24 +251,29 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
               steep ? "#c0392b" : "#1f4e99", number(arrow_width), steep ? " stroke-dasharray=\"3,2\"" : "",
               steep ? "steep-arrow" : "arrow");
         }
-      if ((s.is_start(i) || s.is_exit(i)) && layout.tile_width < 16) {
-        // Too small for a letter: a pin above the top face, seen over its neighbours.
-        const Point middle = at(r + 0.5, c + 0.5, h);
-        out += fmt::format(
-            "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#333\"/><circle cx=\"{0}\" "
-            "cy=\"{2}\" r=\"5\" fill=\"{3}\" stroke=\"white\"/>",
-            number(middle.x), number(middle.y), number(middle.y - 14), outline);
-      }
-      if ((s.is_start(i) || s.is_exit(i)) && layout.tile_width >= 16) {
-        const Point middle = at(r + 0.5, c + 0.5, h);
-        out += fmt::format(
-            "<text x=\"{}\" y=\"{}\" font-size=\"{}\" font-weight=\"bold\" text-anchor=\"middle\" "
-            "fill=\"{}\">{}</text>",
-            number(middle.x), number(middle.y + layout.tile_width / 10.0), layout.tile_width / 3,
-            outline, s.is_start(i) ? "S" : "E");
-      }
       out += "</g>\n";
     }
+  }
+
+  // Pins over the start and the exits, drawn last: a location at the back may be hidden behind
+  // taller ones, and these are what a reader looks for first.
+  std::vector<Index> marked = s.exits();
+  if (s.start() != no_index) marked.insert(marked.begin(), s.start());
+  for (const Index i : marked) {
+    const Point top = at(s.cell(i).row + 0.5, s.cell(i).col + 0.5, s.height(i));
+    const double head = top.y - pin_height + pin_radius;
+    const char* colour = s.is_start(i) ? "#1e8449" : "#c0392b";
+    out += fmt::format(
+        "<g class=\"pin\"><line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#333\" "
+        "stroke-width=\"1.5\"/><circle cx=\"{0}\" cy=\"{2}\" r=\"{3}\" fill=\"{4}\" stroke=\"white\"/>",
+        number(top.x), number(top.y), number(head), number(pin_radius), colour);
+    if (pin_radius >= 8)
+      out += fmt::format(
+          "<text x=\"{}\" y=\"{}\" font-size=\"{}\" font-weight=\"bold\" text-anchor=\"middle\" "
+          "fill=\"white\">{}</text>",
+          number(top.x), number(head + pin_radius * 0.45), number(pin_radius * 1.3),
+          s.is_start(i) ? "S" : "E");
+    out += "</g>\n";
   }
 
   out += "<g class=\"legend\" font-size=\"12\" fill=\"#444\">\n";
