@@ -129,9 +129,10 @@ Command add_simulate_command(CLI::App& parent) {
       "Run k (from 1) uses seed S + k - 1. Standard output: one CSV row per run "
       "(run,seed,outcome,steps,trips,wasted_trips); standard error: a summary of the steps of "
       "the completed runs. The map's transition probabilities must be ones robots can follow "
-      "(see termes validate); a map without them is walked with uniform ones.\nExit status: 0 "
-      "every run completed; 1 some run deadlocked or reached --max-steps; 11 --time-limit "
-      "reached first; 2 bad input.");
+      "(see termes validate); a map without them is walked with uniform ones. --replay writes "
+      "the first run as an animated web page (docs/visual.md), --compare MAP2.json the same run "
+      "along MAP2 beside it.\nExit status: 0 every run completed; 1 some run (or the --compare "
+      "run) deadlocked or reached --max-steps; 11 --time-limit reached first; 2 bad input.");
   app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for standard input)")
       ->required();
   app->add_option("MAP", options->map_path,
@@ -171,11 +172,13 @@ Command add_simulate_command(CLI::App& parent) {
       app->add_option("--replay", options->replay_path,
                       "write an animated replay of the first run to this HTML file: one "
                       "self-contained page, the structure growing brick by brick and the robots "
-                      "moving (docs/visual.md)");
+                      "moving (docs/visual.md)")
+          ->type_name("FILE.html");
   app->add_option("--compare", options->compare_map_path,
                   "with --replay: also build along this map of the same structure (same seed and "
                   "options; e.g. MAP without and MAP2 with optimised probabilities) and show both "
                   "side by side; its result goes to standard error")
+      ->type_name("MAP2.json")
       ->needs(replay);
   return {app, [options] {
             const auto started = std::chrono::steady_clock::now();
