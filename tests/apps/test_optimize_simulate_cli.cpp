@@ -22,11 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using termes::testing::ProgramRun;
-
-ProgramRun run_termes(const std::string& arguments) {
-  return termes::testing::run_program(std::string(TERMES_BINARY_DIR "/apps/termes/termes ") +
-                                      arguments);
-}
+using termes::testing::run_termes;
 
 // A scratch folder with a 6 x 6 random buildable structure and its generator's map.
 struct Scratch {

@@ -18,14 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using termes::testing::ProgramRun;
+using termes::testing::run_termes;
 using termes::testing::slurp;
 
-ProgramRun run_termes(const std::string& arguments) {
-  return termes::testing::run_program(std::string(TERMES_BINARY_DIR "/apps/termes/termes ") +
-                                      arguments);
-}
-
-// A scratch folder with a 6 x 6 random buildable structure s.txt and its map m.json, and a
+// A scratch folder with a 6 x 6 random buildable structure s.txt and its map s-map.json, and a
 // 5 x 5 one (other.txt, other.json).
 struct Scratch {
   fs::path folder;

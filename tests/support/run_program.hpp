@@ -47,4 +47,10 @@ inline ProgramRun run_program(const std::string& command_line) {
   return run;
 }
 
+// Runs the `termes` program of this build with these arguments (CLI tests; the test executables
+// are compiled with TERMES_BINARY_DIR).
+inline ProgramRun run_termes(const std::string& arguments) {
+  return run_program(std::string(TERMES_BINARY_DIR "/apps/termes/termes ") + arguments);
+}
+
 }  // namespace termes::testing

@@ -6,21 +6,15 @@
 #include <string>
 
 #include "support/ascii_picture.hpp"
+#include "support/text_search.hpp"
 #include "termes/generators.hpp"
 #include "termes/map_json.hpp"
 #include "termes/render.hpp"
 #include "termes/structure_format.hpp"
 
 using namespace termes;
+using termes::testing::count_occurrences;
 using termes::testing::parse_picture;
-
-namespace {
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-}  // namespace
 
 TEST_CASE("ASCII: the bundled example with its hand-made map", "[render]") {
   const Structure s = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/developers.txt");
@@ -70,14 +64,14 @@ TEST_CASE("SVG: one square per location, one arrow per edge, steep arrows dashed
   CHECK_THAT(svg, Catch::StartsWith("<svg xmlns=\"http://www.w3.org/2000/svg\""));
   CHECK_THAT(svg, Catch::EndsWith("</svg>\n"));
   const std::string grid = svg.substr(0, svg.find("<g class=\"legend\""));
-  CHECK(count(grid, "<rect x=") == 6);
-  CHECK(count(grid, "marker-end=") == 7);
-  CHECK(count(grid, "class=\"steep\"") == 1);  // (0,1) -> (0,2) climbs from 1 to 3
+  CHECK(count_occurrences(grid, "<rect x=") == 6);
+  CHECK(count_occurrences(grid, "marker-end=") == 7);
+  CHECK(count_occurrences(grid, "class=\"steep\"") == 1);  // (0,1) -> (0,2) climbs from 1 to 3
   CHECK_THAT(svg, Catch::Contains("a &lt;small&gt; &amp; test"));
   const std::string plain = render_svg(s);
   const std::string plain_grid = plain.substr(0, plain.find("<g class=\"legend\""));
-  CHECK(count(plain_grid, "marker-end=") == 0);
-  CHECK(count(plain_grid, "class=\"wall\"") == 1);
+  CHECK(count_occurrences(plain_grid, "marker-end=") == 0);
+  CHECK(count_occurrences(plain_grid, "class=\"wall\"") == 1);
 }
 
 namespace {

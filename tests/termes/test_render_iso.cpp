@@ -5,20 +5,16 @@
 #include <vector>
 
 #include "support/ascii_picture.hpp"
+#include "support/text_search.hpp"
 #include "support/xml_check.hpp"
 #include "termes/generators.hpp"
 #include "termes/render_iso.hpp"
 #include "termes/structure_format.hpp"
 
 using namespace termes;
+using termes::testing::count_occurrences;
 
 namespace {
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 // The cells of the <g data-cell="r,c"> groups in document order, with the y of their bricks.
 struct DrawnCell {
@@ -74,7 +70,7 @@ TEST_CASE("iso SVG: well formed, one brick symbol per brick, drawn back to front
   CHECK_FALSE(testing::xml_problem("<svg><g></svg>").empty());  // the check can fail
   CHECK_FALSE(testing::xml_problem("<svg><text>a < b</text></svg>").empty());
   CHECK_THAT(svg, Catch::Contains("data-mode=\"bricks\""));
-  CHECK(count(svg, "<use href=\"#brick\"") == s.brick_count());
+  CHECK(count_occurrences(svg, "<use href=\"#brick\"") == s.brick_count());
   const std::vector<DrawnCell> cells = drawn_cells(svg);
   REQUIRE(cells.size() == s.location_count());
   for (std::size_t k = 1; k < cells.size(); ++k)
@@ -86,8 +82,8 @@ TEST_CASE("iso SVG: well formed, one brick symbol per brick, drawn back to front
       CHECK(cell.brick_y[k] < cell.brick_y[k - 1]);  // each brick above the one before
   }
   // The start and the exit are lettered, once each.
-  CHECK(count(svg, ">S</text>") == 1);
-  CHECK(count(svg, ">E</text>") == 1);
+  CHECK(count_occurrences(svg, ">S</text>") == 1);
+  CHECK(count_occurrences(svg, ">E</text>") == 1);
 }
 
 TEST_CASE("iso SVG: the map's arrows on the top faces, steep ones dashed", "[render][iso]") {
@@ -100,10 +96,10 @@ TEST_CASE("iso SVG: the map's arrows on the top faces, steep ones dashed", "[ren
   options.title = "arrows & <bricks>";
   const std::string svg = render_iso_svg(s, options);
   CHECK(testing::xml_problem(svg).empty());
-  CHECK(count(svg, "marker-end=\"url(#arrow)\"") == 6);
-  CHECK(count(svg, "marker-end=\"url(#steep-arrow)\"") == 1);  // (0,1) -> (0,2): 1 to 3
+  CHECK(count_occurrences(svg, "marker-end=\"url(#arrow)\"") == 6);
+  CHECK(count_occurrences(svg, "marker-end=\"url(#steep-arrow)\"") == 1);  // (0,1) -> (0,2): 1 to 3
   CHECK_THAT(svg, Catch::Contains("arrows &amp; &lt;bricks&gt;"));
-  CHECK(count(render_iso_svg(s), "marker-end=") == 0);
+  CHECK(count_occurrences(render_iso_svg(s), "marker-end=") == 0);
 }
 
 TEST_CASE("iso SVG of 100 x 100: a height-coloured surface of bounded size", "[render][iso]") {
@@ -113,9 +109,9 @@ TEST_CASE("iso SVG of 100 x 100: a height-coloured surface of bounded size", "[r
   const std::string svg = render_iso_svg(g.structure, options);
   CHECK(testing::xml_problem(svg).empty());
   CHECK_THAT(svg, Catch::Contains("data-mode=\"surface\""));
-  CHECK(count(svg, "<use ") == 0);
-  CHECK(count(svg, "class=\"top\"") == g.structure.location_count());
-  CHECK(count(svg, "marker-end=") == 0);  // too small for arrows: said in the legend
+  CHECK(count_occurrences(svg, "<use ") == 0);
+  CHECK(count_occurrences(svg, "class=\"top\"") == g.structure.location_count());
+  CHECK(count_occurrences(svg, "marker-end=") == 0);  // too small for arrows: said in the legend
   CHECK_THAT(svg, Catch::Contains("arrows are left out"));
   CHECK(svg.size() < 3'000'000);
   const std::vector<DrawnCell> cells = drawn_cells(svg);

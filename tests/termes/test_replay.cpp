@@ -5,19 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "support/text_search.hpp"
 #include "termes/generators.hpp"
 #include "termes/replay.hpp"
 #include "termes/structure_format.hpp"
 
 using namespace termes;
+using termes::testing::count_occurrences;
 
 namespace {
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 // Decodes a ReplayRecorder record as the page does and returns the final heights; also counts
 // the steps and trips.
@@ -113,11 +109,11 @@ TEST_CASE("the replay page is self-contained and carries every run", "[replay]")
   CHECK_THAT(page, Catch::StartsWith("<!DOCTYPE html>"));
   CHECK_THAT(page, Catch::Contains("<title>a &lt;title&gt; &amp; more</title>"));
   // Nothing is fetched: no external script, style, image or address.
-  CHECK(count(page, "src=") == 0);
-  CHECK(count(page, "<link") == 0);
-  CHECK(count(page, "http") == 0);
+  CHECK(count_occurrences(page, "src=") == 0);
+  CHECK(count_occurrences(page, "<link") == 0);
+  CHECK(count_occurrences(page, "http") == 0);
   // A label cannot end the data script early.
-  CHECK(count(page, "</script>") == 2);
+  CHECK(count_occurrences(page, "</script>") == 2);
   CHECK_THAT(page, Catch::Contains(runs[0].events));
   CHECK_THAT(page, Catch::Contains(runs[1].events));
   CHECK_THAT(page, !Catch::Contains("/*REPLAY_DATA*/"));
