@@ -141,7 +141,12 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
   else if (options.map)
     legend.push_back("the map's arrows are left out: the top faces are too small at this size");
 
-  const int width = static_cast<int>(std::ceil(std::max(drawing_width, 420.0))) + 2 * margin;
+  // Text widths are not known without a font; sans-serif averages about 0.6 em a character.
+  double content_width = drawing_width;
+  for (std::size_t k = 0; k < legend.size(); ++k)
+    content_width = std::max(content_width, (k == 0 ? 42 : 0) + 7.2 * legend[k].size());
+  content_width = std::max(content_width, 8.4 * options.title.size());
+  const int width = static_cast<int>(std::ceil(content_width)) + 2 * margin;
   // Room above the drawing for the pins of the start and exits.
   const double pin_radius = std::clamp(layout.tile_width / 7.0, 5.0, 11.0);
   const double pin_height = 3.5 * pin_radius;
