@@ -60,7 +60,8 @@ std::string number(double v) {
 
 std::string path_data(std::initializer_list<Point> points) {
   std::string d;
-  for (const Point& p : points) d += fmt::format("{}{},{}", d.empty() ? "M" : "L", number(p.x), number(p.y));
+  for (const Point& p : points)
+    d += fmt::format("{}{},{}", d.empty() ? "M" : "L", number(p.x), number(p.y));
   return d + "Z";
 }
 
@@ -97,25 +98,28 @@ IsoLayout iso_layout(const Structure& s) {
   // The picture is span * tile_width / 2 pixels wide: about 1000 pixels, but at most 96 pixels a
   // location, and at least 8 up to 250 cells a side (2000 pixels); a multiple of 4, so that
   // diamond corners fall on whole pixels.
-  layout.tile_width = static_cast<int>(
-      std::clamp<std::uint64_t>(2000 / span / 4 * 4, span <= 500 ? 8 : 4, 96));
+  layout.tile_width =
+      static_cast<int>(std::clamp<std::uint64_t>(2000 / span / 4 * 4, span <= 500 ? 8 : 4, 96));
   // Bricks a third as high as a top face is wide (TERMES bricks are flat), but the tallest column
   // no higher than the grid's diamond is tall (and at least 300 pixels).
   const Height highest = std::max<Height>(1, highest_location(s));
   const double tallest = std::max(300.0, double(span) * layout.tile_width / 4);
   layout.brick_height = std::min(0.35 * layout.tile_width, tallest / highest);
-  layout.surface = std::max(s.rows(), s.cols()) > 40 || s.brick_count() > 20000 ||
-                   layout.brick_height < 3;
+  layout.surface =
+      std::max(s.rows(), s.cols()) > 40 || s.brick_count() > 20000 || layout.brick_height < 3;
   layout.arrows = layout.tile_width >= 16;
   return layout;
 }
 
-std::string iso_level_colour(Height level, Height highest) { return hex(level_rgb(level, highest)); }
+std::string iso_level_colour(Height level, Height highest) {
+  return hex(level_rgb(level, highest));
+}
 
 std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
   const IsoLayout layout = iso_layout(s);
   const Height highest = std::max<Height>(1, highest_location(s));
-  const std::unordered_set<Index> highlighted(options.highlighted.begin(), options.highlighted.end());
+  const std::unordered_set<Index> highlighted(options.highlighted.begin(),
+                                              options.highlighted.end());
   constexpr int margin = 16;
   constexpr int legend_line = 18;
   const int title_height = options.title.empty() ? 0 : 26;
@@ -126,16 +130,15 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
   const bool arrows = options.map && layout.arrows;
 
   std::vector<std::string> legend;
-  legend.push_back(layout.surface
-                       ? fmt::format("one block per location; colour: its height, 1 (blue) to {} (red)",
-                                     highest)
-                       : fmt::format("one block per brick; colour: its level, 1 (blue) to {} (red)",
-                                     highest));
+  legend.push_back(
+      layout.surface
+          ? fmt::format("one block per location; colour: its height, 1 (blue) to {} (red)", highest)
+          : fmt::format("one block per brick; colour: its level, 1 (blue) to {} (red)", highest));
   legend.push_back("green: the start (S), red: an exit (E)");
   if (!highlighted.empty())
     legend.push_back(fmt::format("orange outline: {}", options.highlight_meaning.empty()
-                                                            ? std::string("highlighted")
-                                                            : options.highlight_meaning));
+                                                           ? std::string("highlighted")
+                                                           : options.highlight_meaning));
   if (arrows)
     legend.push_back("blue arrow: map edge; red dashed: too steep to climb");
   else if (options.map)
@@ -165,30 +168,34 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
   const double quarter = layout.tile_width / 4.0, tall = layout.brick_height;
   out += "<defs>";
   if (!layout.surface) {
-    const std::string outline = " stroke=\"#222\" stroke-opacity=\".45\" stroke-width=\".7\" stroke-linejoin=\"round\"";
-    const std::string south_face =
-        path_data({{-half, quarter}, {0, 2 * quarter}, {0, 2 * quarter + tall}, {-half, quarter + tall}});
-    const std::string east_face =
-        path_data({{0, 2 * quarter}, {half, quarter}, {half, quarter + tall}, {0, 2 * quarter + tall}});
+    const std::string outline =
+        " stroke=\"#222\" stroke-opacity=\".45\" stroke-width=\".7\" stroke-linejoin=\"round\"";
+    const std::string south_face = path_data(
+        {{-half, quarter}, {0, 2 * quarter}, {0, 2 * quarter + tall}, {-half, quarter + tall}});
+    const std::string east_face = path_data(
+        {{0, 2 * quarter}, {half, quarter}, {half, quarter + tall}, {0, 2 * quarter + tall}});
     out += fmt::format(
         "<g id=\"brick\"><path d=\"{0}\" fill=\"currentColor\"{3}/>"
-        "<path d=\"{1}\" fill=\"currentColor\"/><path d=\"{1}\" fill=\"#000\" fill-opacity=\".18\"{3}/>"
-        "<path d=\"{2}\" fill=\"currentColor\"/><path d=\"{2}\" fill=\"#000\" fill-opacity=\".36\"{3}/>"
+        "<path d=\"{1}\" fill=\"currentColor\"/><path d=\"{1}\" fill=\"#000\" "
+        "fill-opacity=\".18\"{3}/>"
+        "<path d=\"{2}\" fill=\"currentColor\"/><path d=\"{2}\" fill=\"#000\" "
+        "fill-opacity=\".36\"{3}/>"
         "</g>",
-        path_data({{0, 0}, {half, quarter}, {0, 2 * quarter}, {-half, quarter}}), south_face, east_face,
-        outline);
+        path_data({{0, 0}, {half, quarter}, {0, 2 * quarter}, {-half, quarter}}), south_face,
+        east_face, outline);
   }
-  out += "<marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"3\" "
-         "markerHeight=\"3\" orient=\"auto\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"#1f4e99\"/>"
-         "</marker><marker id=\"steep-arrow\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" "
-         "markerWidth=\"3\" markerHeight=\"3\" orient=\"auto\"><path d=\"M0,0 L10,5 L0,10 z\" "
-         "fill=\"#c0392b\"/></marker></defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  out +=
+      "<marker id=\"arrow\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" markerWidth=\"3\" "
+      "markerHeight=\"3\" orient=\"auto\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"#1f4e99\"/>"
+      "</marker><marker id=\"steep-arrow\" viewBox=\"0 0 10 10\" refX=\"8\" refY=\"5\" "
+      "markerWidth=\"3\" markerHeight=\"3\" orient=\"auto\"><path d=\"M0,0 L10,5 L0,10 z\" "
+      "fill=\"#c0392b\"/></marker></defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!options.title.empty())
     out += fmt::format("<text x=\"{}\" y=\"20\" font-size=\"15\">{}</text>\n", margin,
                        xml_escape(options.title));
-  out += fmt::format("<path class=\"ground\" d=\"{}\" fill=\"#ecebe6\" stroke=\"#c9c7bf\"/>\n",
-                     path_data({at(0, 0, 0), at(0, s.cols(), 0), at(s.rows(), s.cols(), 0),
-                                at(s.rows(), 0, 0)}));
+  out += fmt::format(
+      "<path class=\"ground\" d=\"{}\" fill=\"#ecebe6\" stroke=\"#c9c7bf\"/>\n",
+      path_data({at(0, 0, 0), at(0, s.cols(), 0), at(s.rows(), s.cols(), 0), at(s.rows(), 0, 0)}));
 
   const auto height_or_ground = [&](Index i, Direction d) {
     const Index n = s.neighbour(i, d);
@@ -211,35 +218,35 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
         const Rgb colour = level_rgb(h, highest);
         if (const Height south = height_or_ground(i, Direction::south); south < h)
           out += fmt::format("<path d=\"{}\" fill=\"{}\"/>",
-                             path_data({at(r + 1, c, h), at(r + 1, c + 1, h), at(r + 1, c + 1, south),
-                                        at(r + 1, c, south)}),
+                             path_data({at(r + 1, c, h), at(r + 1, c + 1, h),
+                                        at(r + 1, c + 1, south), at(r + 1, c, south)}),
                              hex(colour, 0.8));
         if (const Height east = height_or_ground(i, Direction::east); east < h)
           out += fmt::format("<path d=\"{}\" fill=\"{}\"/>",
                              path_data({at(r + 1, c + 1, h), at(r, c + 1, h), at(r, c + 1, east),
                                         at(r + 1, c + 1, east)}),
                              hex(colour, 0.62));
-        out += fmt::format("<path class=\"top\" d=\"{}\" fill=\"{}\"/>",
-                           path_data({at(r, c, h), at(r, c + 1, h), at(r + 1, c + 1, h), at(r + 1, c, h)}),
-                           hex(colour));
+        out += fmt::format(
+            "<path class=\"top\" d=\"{}\" fill=\"{}\"/>",
+            path_data({at(r, c, h), at(r, c + 1, h), at(r + 1, c + 1, h), at(r + 1, c, h)}),
+            hex(colour));
       } else {
         for (Height level = 1; level <= h; ++level) {
           const Point corner = at(r, c, level);
-          out += fmt::format("<use href=\"#brick\" x=\"{}\" y=\"{}\" color=\"{}\"/>", number(corner.x),
-                             number(corner.y), iso_level_colour(level, highest));
+          out += fmt::format("<use href=\"#brick\" x=\"{}\" y=\"{}\" color=\"{}\"/>",
+                             number(corner.x), number(corner.y), iso_level_colour(level, highest));
         }
       }
-      const char* outline = s.is_start(i)      ? "#1e8449"
-                            : s.is_exit(i)     ? "#c0392b"
+      const char* outline = s.is_start(i)          ? "#1e8449"
+                            : s.is_exit(i)         ? "#c0392b"
                             : highlighted.count(i) ? "#e67e22"
-                                               : nullptr;
+                                                   : nullptr;
       if (outline) {
         // Inset, so that neighbouring marks do not touch.
-        out += fmt::format(
-            "<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"/>",
-            path_data({at(r + 0.12, c + 0.12, h), at(r + 0.12, c + 0.88, h), at(r + 0.88, c + 0.88, h),
-                       at(r + 0.88, c + 0.12, h)}),
-            outline, number(mark_width));
+        out += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"/>",
+                           path_data({at(r + 0.12, c + 0.12, h), at(r + 0.12, c + 0.88, h),
+                                      at(r + 0.88, c + 0.88, h), at(r + 0.88, c + 0.12, h)}),
+                           outline, number(mark_width));
       }
       if (arrows)
         for (const Direction d : all_directions) {
@@ -253,8 +260,8 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
               "<line class=\"{}\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" "
               "stroke-width=\"{}\"{} marker-end=\"url(#{})\"/>",
               steep ? "steep" : "step", number(from.x), number(from.y), number(to.x), number(to.y),
-              steep ? "#c0392b" : "#1f4e99", number(arrow_width), steep ? " stroke-dasharray=\"3,2\"" : "",
-              steep ? "steep-arrow" : "arrow");
+              steep ? "#c0392b" : "#1f4e99", number(arrow_width),
+              steep ? " stroke-dasharray=\"3,2\"" : "", steep ? "steep-arrow" : "arrow");
         }
       out += "</g>\n";
     }
@@ -270,7 +277,8 @@ std::string render_iso_svg(const Structure& s, const RenderOptions& options) {
     const char* colour = s.is_start(i) ? "#1e8449" : "#c0392b";
     out += fmt::format(
         "<g class=\"pin\"><line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#333\" "
-        "stroke-width=\"1.5\"/><circle cx=\"{0}\" cy=\"{2}\" r=\"{3}\" fill=\"{4}\" stroke=\"white\"/>",
+        "stroke-width=\"1.5\"/><circle cx=\"{0}\" cy=\"{2}\" r=\"{3}\" fill=\"{4}\" "
+        "stroke=\"white\"/>",
         number(top.x), number(top.y), number(head), number(pin_radius), colour);
     if (pin_radius >= 8)
       out += fmt::format(

@@ -83,19 +83,18 @@ std::string replay_html(const Structure& s, std::span<const ReplayRun> runs,
   nlohmann::json palette = nlohmann::json::array();
   for (Height level = 1; level <= highest; ++level)
     palette.push_back(iso_level_colour(level, highest));
-  nlohmann::json data = {
-      {"title", title},
-      {"rows", s.rows()},
-      {"cols", s.cols()},
-      {"heights", std::vector<Height>(s.heights().begin(), s.heights().end())},
-      {"start", s.start()},
-      {"exits", s.exits()},
-      {"layout",
-       {{"surface", layout.surface},
-        {"tile_width", layout.tile_width},
-        {"brick_height", layout.brick_height}}},
-      {"palette", palette},
-      {"runs", nlohmann::json::array()}};
+  nlohmann::json data = {{"title", title},
+                         {"rows", s.rows()},
+                         {"cols", s.cols()},
+                         {"heights", std::vector<Height>(s.heights().begin(), s.heights().end())},
+                         {"start", s.start()},
+                         {"exits", s.exits()},
+                         {"layout",
+                          {{"surface", layout.surface},
+                           {"tile_width", layout.tile_width},
+                           {"brick_height", layout.brick_height}}},
+                         {"palette", palette},
+                         {"runs", nlohmann::json::array()}};
   for (const ReplayRun& run : runs)
     data["runs"].push_back({{"label", run.label},
                             {"robots", run.result.robot_locations.size()},

@@ -29,9 +29,11 @@ struct Scratch {
     folder = fs::temp_directory_path() / ("termes-visual-" + std::to_string(::getpid()));
     fs::create_directories(folder);
     for (const auto& [name, size] : {std::pair{"s", 6u}, std::pair{"other", 5u}}) {
-      const termes::GeneratedStructure g = termes::generate(termes::Family::random_buildable, {size, 3, 3});
+      const termes::GeneratedStructure g =
+          termes::generate(termes::Family::random_buildable, {size, 3, 3});
       std::ofstream(folder / (std::string(name) + ".txt")) << termes::format_structure(g.structure);
-      std::ofstream(folder / (std::string(name) + (name == std::string("s") ? "-map" : "") + ".json"))
+      std::ofstream(folder /
+                    (std::string(name) + (name == std::string("s") ? "-map" : "") + ".json"))
           << termes::format_map_json(g.structure, *g.witness);
     }
   }
@@ -41,10 +43,11 @@ struct Scratch {
 
 }  // namespace
 
-TEST_CASE("termes render --format iso draws SVG, and PNG through rsvg-convert", "[cli][render][iso]") {
+TEST_CASE("termes render --format iso draws SVG, and PNG through rsvg-convert",
+          "[cli][render][iso]") {
   const Scratch scratch;
-  const ProgramRun svg = run_termes("render " + scratch.path("s.txt") + " " + scratch.path("s-map.json") +
-                                    " --format iso --quiet");
+  const ProgramRun svg = run_termes("render " + scratch.path("s.txt") + " " +
+                                    scratch.path("s-map.json") + " --format iso --quiet");
   REQUIRE(svg.status == 0);
   CHECK_THAT(svg.out, Catch::StartsWith("<svg xmlns=\"http://www.w3.org/2000/svg\""));
   CHECK_THAT(svg.out, Catch::Contains("data-mode=\"bricks\""));
@@ -59,25 +62,31 @@ TEST_CASE("termes render --format iso draws SVG, and PNG through rsvg-convert", 
   CHECK(slurp(scratch.path("s.png")).substr(0, 8) == "\x89PNG\r\n\x1a\n");
 }
 
-TEST_CASE("termes render --format iso refuses what it cannot draw, with exit 2", "[cli][render][iso]") {
+TEST_CASE("termes render --format iso refuses what it cannot draw, with exit 2",
+          "[cli][render][iso]") {
   const Scratch scratch;
-  const ProgramRun ascii_png = run_termes("render " + scratch.path("s.txt") + " --output " + scratch.path("a.png"));
+  const ProgramRun ascii_png =
+      run_termes("render " + scratch.path("s.txt") + " --output " + scratch.path("a.png"));
   CHECK(ascii_png.status == 2);
-  CHECK_THAT(ascii_png.err, Catch::Contains("a.png") && Catch::Contains("needs --format svg or --format iso"));
+  CHECK_THAT(ascii_png.err,
+             Catch::Contains("a.png") && Catch::Contains("needs --format svg or --format iso"));
   CHECK_FALSE(fs::exists(scratch.path("a.png")));
   const ProgramRun unknown = run_termes("render " + scratch.path("s.txt") + " --format cube");
   CHECK(unknown.status == 2);
   CHECK_THAT(unknown.err, Catch::Contains("--format") && Catch::Contains("iso"));
-  const ProgramRun nowhere = run_termes("render " + scratch.path("s.txt") + " --format iso --output " +
-                                        scratch.path("no-such-folder/s.png"));
+  const ProgramRun nowhere =
+      run_termes("render " + scratch.path("s.txt") + " --format iso --output " +
+                 scratch.path("no-such-folder/s.png"));
   CHECK(nowhere.status == 2);
   CHECK_THAT(nowhere.err, Catch::Contains("does not exist"));
   // A large structure drops the arrows and says so.
-  const termes::GeneratedStructure big = termes::generate(termes::Family::random_buildable, {100, 1, 3});
+  const termes::GeneratedStructure big =
+      termes::generate(termes::Family::random_buildable, {100, 1, 3});
   std::ofstream(scratch.path("big.txt")) << termes::format_structure(big.structure);
   std::ofstream(scratch.path("big.json")) << termes::format_map_json(big.structure, *big.witness);
-  const ProgramRun surface = run_termes("render " + scratch.path("big.txt") + " " + scratch.path("big.json") +
-                                        " --format iso --output " + scratch.path("big.svg"));
+  const ProgramRun surface =
+      run_termes("render " + scratch.path("big.txt") + " " + scratch.path("big.json") +
+                 " --format iso --output " + scratch.path("big.svg"));
   CHECK(surface.status == 0);
   CHECK_THAT(surface.err, Catch::Contains("arrows are left out"));
   CHECK_THAT(slurp(scratch.path("big.svg")), Catch::Contains("data-mode=\"surface\""));
@@ -86,8 +95,8 @@ TEST_CASE("termes render --format iso refuses what it cannot draw, with exit 2",
 TEST_CASE("termes simulate --replay writes the page and leaves the CSV as it was",
           "[cli][simulate][replay]") {
   const Scratch scratch;
-  const std::string simulate = "simulate " + scratch.path("s.txt") + " " + scratch.path("s-map.json") +
-                               " --robots 3 --runs 2";
+  const std::string simulate = "simulate " + scratch.path("s.txt") + " " +
+                               scratch.path("s-map.json") + " --robots 3 --runs 2";
   const ProgramRun plain = run_termes(simulate);
   REQUIRE(plain.status == 0);
   const ProgramRun replayed = run_termes(simulate + " --replay " + scratch.path("r.html"));
@@ -99,10 +108,12 @@ TEST_CASE("termes simulate --replay writes the page and leaves the CSV as it was
   CHECK_THAT(page, Catch::Contains("s-map.json: uniform probabilities (the map has none)"));
 
   // --compare: the same run along a second map, beside the first; its result on stderr.
-  const ProgramRun compared = run_termes(simulate + " --uniform --replay " + scratch.path("c.html") +
-                                         " --compare " + scratch.path("s-map.json"));
+  const ProgramRun compared =
+      run_termes(simulate + " --uniform --replay " + scratch.path("c.html") + " --compare " +
+                 scratch.path("s-map.json"));
   REQUIRE(compared.status == 0);
-  CHECK_THAT(compared.err, Catch::Contains("compare: " + scratch.path("s-map.json") + ": seed 1, completed"));
+  CHECK_THAT(compared.err,
+             Catch::Contains("compare: " + scratch.path("s-map.json") + ": seed 1, completed"));
   CHECK_THAT(compared.err, Catch::Contains("2 runs"));
   // The same map, seed and options: the comparison repeats the first CSV row.
   const std::string first_row = compared.out.substr(compared.out.find('\n') + 1);
@@ -117,17 +128,18 @@ TEST_CASE("termes simulate --replay writes the page and leaves the CSV as it was
 TEST_CASE("termes simulate --replay and --compare refuse bad input with exit 2",
           "[cli][simulate][replay]") {
   const Scratch scratch;
-  const std::string simulate = "simulate " + scratch.path("s.txt") + " " + scratch.path("s-map.json");
+  const std::string simulate =
+      "simulate " + scratch.path("s.txt") + " " + scratch.path("s-map.json");
   const ProgramRun alone = run_termes(simulate + " --compare " + scratch.path("s-map.json"));
   CHECK(alone.status == 2);
   CHECK_THAT(alone.err, Catch::Contains("--compare") && Catch::Contains("--replay"));
   std::ofstream(scratch.path("bad.json")) << "{ \"format\": \"termes-map/1\",\n  \"rows\": x }";
-  const ProgramRun bad = run_termes(simulate + " --replay " + scratch.path("r.html") + " --compare " +
-                                    scratch.path("bad.json"));
+  const ProgramRun bad = run_termes(simulate + " --replay " + scratch.path("r.html") +
+                                    " --compare " + scratch.path("bad.json"));
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Catch::Contains(scratch.path("bad.json") + ":2:"));
-  const ProgramRun other = run_termes(simulate + " --replay " + scratch.path("r.html") + " --compare " +
-                                      scratch.path("other.json"));
+  const ProgramRun other = run_termes(simulate + " --replay " + scratch.path("r.html") +
+                                      " --compare " + scratch.path("other.json"));
   CHECK(other.status == 2);
   CHECK_THAT(other.err, Catch::Contains(scratch.path("other.json")));
   CHECK_FALSE(fs::exists(scratch.path("r.html")));

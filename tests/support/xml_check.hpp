@@ -13,7 +13,9 @@ namespace termes::testing {
 inline std::string xml_problem(std::string_view text) {
   std::vector<std::string_view> open;
   std::size_t at = 0;
-  const auto fail = [&](const std::string& what) { return what + " at byte " + std::to_string(at); };
+  const auto fail = [&](const std::string& what) {
+    return what + " at byte " + std::to_string(at);
+  };
   while (at < text.size()) {
     if (text[at] == '&') {
       const std::size_t end = text.find(';', at);
@@ -28,8 +30,10 @@ inline std::string xml_problem(std::string_view text) {
     std::size_t end = at + 1;
     char quote = 0;
     for (; end < text.size() && (quote || text[end] != '>'); ++end)
-      if (text[end] == '"' || text[end] == '\'') quote = quote == text[end] ? 0 : quote ? quote : text[end];
-      else if (!quote && text[end] == '<') return fail("a '<' inside a tag");
+      if (text[end] == '"' || text[end] == '\'')
+        quote = quote == text[end] ? 0 : quote ? quote : text[end];
+      else if (!quote && text[end] == '<')
+        return fail("a '<' inside a tag");
     if (end >= text.size()) return fail("an unclosed tag");
     const std::string_view tag = text.substr(at + 1, end - at - 1);
     const bool closing = !tag.empty() && tag.front() == '/';
@@ -38,7 +42,8 @@ inline std::string xml_problem(std::string_view text) {
     const std::string_view name = body.substr(0, body.find_first_of(" \t\n/"));
     if (name.empty()) return fail("a tag without a name");
     if (closing) {
-      if (open.empty() || open.back() != name) return fail(std::string(name) + ": closing tag without its opening tag");
+      if (open.empty() || open.back() != name)
+        return fail(std::string(name) + ": closing tag without its opening tag");
       open.pop_back();
     } else if (!empty) {
       open.push_back(name);

@@ -41,7 +41,8 @@ std::vector<DrawnCell> drawn_cells(const std::string& svg) {
 
 }  // namespace
 
-TEST_CASE("iso layout: big bricks on small grids, a surface beyond 40 x 40, arrows up to 62 x 62", "[render][iso]") {
+TEST_CASE("iso layout: big bricks on small grids, a surface beyond 40 x 40, arrows up to 62 x 62",
+          "[render][iso]") {
   const IsoLayout small = iso_layout(generate(Family::flat, {5, 1, 1}).structure);
   CHECK_FALSE(small.surface);
   CHECK(small.tile_width == 96);

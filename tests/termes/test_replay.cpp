@@ -36,14 +36,26 @@ Decoded decode(const Structure& s, std::uint32_t robots, const std::string& even
     std::uint32_t r = next_robot;
     if (k < events.size() && events[k] >= '0' && events[k] <= '9') {
       r = 0;
-      while (k < events.size() && events[k] >= '0' && events[k] <= '9') r = r * 10 + (events[k++] - '0');
+      while (k < events.size() && events[k] >= '0' && events[k] <= '9')
+        r = r * 10 + (events[k++] - '0');
     }
     next_robot = r + 1;
     REQUIRE(r < robots);
     switch (letter) {
-      case 'i': at[r] = s.start(); carrying[r] = true; break;
-      case 'a': ++out.heights[at[r]]; carrying[r] = false; break;
-      case 'l': ++out.trips; out.wasted_trips += carrying[r]; at[r] = no_index; carrying[r] = false; break;
+      case 'i':
+        at[r] = s.start();
+        carrying[r] = true;
+        break;
+      case 'a':
+        ++out.heights[at[r]];
+        carrying[r] = false;
+        break;
+      case 'l':
+        ++out.trips;
+        out.wasted_trips += carrying[r];
+        at[r] = no_index;
+        carrying[r] = false;
+        break;
       case 'n': at[r] -= s.cols(); break;
       case 's': at[r] += s.cols(); break;
       case 'e': at[r] += 1; break;
@@ -103,7 +115,8 @@ TEST_CASE("the replay page is self-contained and carries every run", "[replay]")
     ReplayRecorder recorder(g.structure);
     options.on_action = recorder.callback();
     const SimulationResult result = simulate_construction(g.structure, *g.witness, options);
-    runs.push_back({map_probabilities ? "</script> map" : "uniform", result, recorder.events(result.steps)});
+    runs.push_back(
+        {map_probabilities ? "</script> map" : "uniform", result, recorder.events(result.steps)});
   }
   const std::string page = replay_html(g.structure, runs, "a <title> & more");
   CHECK_THAT(page, Catch::StartsWith("<!DOCTYPE html>"));
