@@ -80,9 +80,13 @@ std::string replay_html(const Structure& s, std::span<const ReplayRun> runs,
   const IsoLayout layout = iso_layout(s);
   Height highest = 1;
   for (const Height h : s.heights()) highest = std::max(highest, h);
+  // The colour of every level; for very tall structures of 1024 evenly spaced ones (the page
+  // picks palette[floor((level - 1) * size / highest)]).
+  const Height palette_size = std::min<Height>(highest, 1024);
   nlohmann::json palette = nlohmann::json::array();
-  for (Height level = 1; level <= highest; ++level)
-    palette.push_back(iso_level_colour(level, highest));
+  for (Height k = 0; k < palette_size; ++k)
+    palette.push_back(iso_level_colour(
+        static_cast<Height>(1 + std::uint64_t{k} * highest / palette_size), highest));
   nlohmann::json data = {{"title", title},
                          {"rows", s.rows()},
                          {"cols", s.cols()},
