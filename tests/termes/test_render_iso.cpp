@@ -26,9 +26,11 @@ std::vector<DrawnCell> drawn_cells(const std::string& svg) {
   const std::string group = "<g data-cell=\"", brick = "<use href=\"#brick\" x=\"";
   for (std::size_t at = svg.find(group); at != std::string::npos; at = svg.find(group, at + 1)) {
     DrawnCell cell{};
+    // "r,c": short copies only, the document is megabytes long.
+    const std::string row_and_col = svg.substr(at + group.size(), 24);
     std::size_t after = 0;
-    cell.row = static_cast<std::uint32_t>(std::stoul(svg.substr(at + group.size()), &after));
-    cell.col = static_cast<std::uint32_t>(std::stoul(svg.substr(at + group.size() + after + 1)));
+    cell.row = static_cast<std::uint32_t>(std::stoul(row_and_col, &after));
+    cell.col = static_cast<std::uint32_t>(std::stoul(row_and_col.substr(after + 1)));
     const std::size_t end = svg.find("</g>", at);
     for (std::size_t b = svg.find(brick, at); b < end; b = svg.find(brick, b + 1)) {
       const std::size_t y = svg.find("y=\"", b) + 3;
