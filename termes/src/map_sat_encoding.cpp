@@ -28,6 +28,10 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
     throw std::invalid_argument(
         "the face switch bounds hold only when every location's conditions hold: they cannot be "
         "combined with location selectors");
+  if (!options_.traversable_ways && options_.traversable_faces)
+    throw std::invalid_argument(
+        "the traversable faces are drawn from the target heights: they need the traversable "
+        "ways of the encoding itself");
   const LocationGraphFaces& faces = location_graph_faces_.faces.emplace(structure, edges_);
   face_count_ = faces.count();
   roles_on_outer_face_ = on_outer_face(faces, structure.start());
@@ -190,7 +194,7 @@ void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
         std::any_of(neighbour.begin(), neighbour.end(), [&](Index u) {
           return u != no_index && (exit || structure_.is_start(u)) && structure_.traversable(u, v);
         });
-    if (!satisfied_by_roles) {
+    if (options_.traversable_ways && !satisfied_by_roles) {
       begin();
       for (const Index u : neighbour)
         if (u != no_index && structure_.traversable(u, v)) clause[size++] = points(u, v);
@@ -214,7 +218,7 @@ void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
         std::any_of(neighbour.begin(), neighbour.end(), [&](Index u) {
           return u != no_index && structure_.is_exit(u) && structure_.traversable(u, v);
         });
-    if (!subsumed && !satisfied_by_roles) {
+    if (options_.traversable_ways && !subsumed && !satisfied_by_roles) {
       begin();
       for (const Index u : neighbour)
         if (u != no_index && structure_.traversable(u, v)) clause[size++] = points(v, u);

@@ -83,24 +83,6 @@ std::vector<std::uint32_t> traversable_distances(const Structure& s, std::span<c
   return distance;
 }
 
-// "Away from the start": every edge first tried pointing up the potential d_start - d_exit, so
-// that on level ground the first guess is already a valid map. Ties (and steep edges between
-// equally placed ends) are left to the solver.
-void set_away_from_start_phases(const Structure& s, const MapSatEncoding& encoding,
-                                SatSolver& solver) {
-  const Index start = s.start();
-  const auto from_start = traversable_distances(s, std::span<const Index>(&start, 1));
-  const auto to_exit = traversable_distances(s, s.exits());
-  const auto potential = [&](Index v) {
-    return static_cast<std::int64_t>(from_start[v]) - static_cast<std::int64_t>(to_exit[v]);
-  };
-  for (LocationEdges::Id e = 0; e < encoding.edges().count(); ++e) {
-    const Index a = encoding.edges().first(e), b = encoding.edges().second(e);
-    if (potential(a) < potential(b)) solver.set_phase(encoding.points(a, b));
-    else if (potential(b) < potential(a)) solver.set_phase(encoding.points(b, a));
-  }
-}
-
 void set_hint_phases(const Structure& s, const MapSatEncoding& encoding, SatSolver& solver,
                      std::span<const Index> removal_order) {
   constexpr std::uint32_t unremoved = std::numeric_limits<std::uint32_t>::max();
@@ -127,20 +109,6 @@ MapSatEncodingOptions encoding_options(const CompileOptions& options) {
   return encoding;
 }
 
-// The first directed cycle of a map whose local conditions hold, or nothing if it is acyclic.
-std::optional<std::vector<Index>> find_cycle(const Structure& s, const Map& map) {
-  ValidationOptions just_one;
-  just_one.max_listed_per_property = 1;
-  const ValidationReport report = validate_map(s, map, just_one);
-  for (const Violation& v : report.violations)
-    if (v.property == Property::acyclic) {
-      std::vector<Index> cycle;
-      for (const Cell c : v.locations) cycle.push_back(s.index(c));
-      return cycle;
-    }
-  return std::nullopt;
-}
-
 class SatCompiler final : public Compiler {
  public:
   std::string name() const override { return "sat"; }
@@ -163,6 +131,38 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 
 }  // namespace
+
+// "Away from the start": every edge first tried pointing up the potential d_start - d_exit, so
+// that on level ground the first guess is already a valid map. Ties (and steep edges between
+// equally placed ends) are left to the solver.
+void set_away_from_start_phases(const Structure& s, const MapSatEncoding& encoding,
+                                SatSolver& solver) {
+  const Index start = s.start();
+  const auto from_start = traversable_distances(s, std::span<const Index>(&start, 1));
+  const auto to_exit = traversable_distances(s, s.exits());
+  const auto potential = [&](Index v) {
+    return static_cast<std::int64_t>(from_start[v]) - static_cast<std::int64_t>(to_exit[v]);
+  };
+  for (LocationEdges::Id e = 0; e < encoding.edges().count(); ++e) {
+    const Index a = encoding.edges().first(e), b = encoding.edges().second(e);
+    if (potential(a) < potential(b)) solver.set_phase(encoding.points(a, b));
+    else if (potential(b) < potential(a)) solver.set_phase(encoding.points(b, a));
+  }
+}
+
+// The first directed cycle of a map whose local conditions hold, or nothing if it is acyclic.
+std::optional<std::vector<Index>> find_directed_cycle(const Structure& s, const Map& map) {
+  ValidationOptions just_one;
+  just_one.max_listed_per_property = 1;
+  const ValidationReport report = validate_map(s, map, just_one);
+  for (const Violation& v : report.violations)
+    if (v.property == Property::acyclic) {
+      std::vector<Index> cycle;
+      for (const Cell c : v.locations) cycle.push_back(s.index(c));
+      return cycle;
+    }
+  return std::nullopt;
+}
 
 CompileResult compile_with_face_encoding(const Structure& structure, const CompileOptions& options,
                                          StopCondition& clock, const SatHints& hints) {
@@ -209,7 +209,7 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
     if (outcome != SatSolver::Outcome::satisfiable) break;
     Map map = encoding.decode([&](Literal l) { return solver.value(l); });
     if (!encoding.roles_on_outer_face())
-      if (const auto cycle = find_cycle(structure, map)) {
+      if (const auto cycle = find_directed_cycle(structure, map)) {
         solver.add_clause(encoding.cycle_cut(*cycle));
         ++cuts;
         continue;
@@ -322,7 +322,7 @@ class SubsetSolver {
           // Locations outside the set are free, so a model may have cycles with no directed
           // face (around a free source or sink): cut them until the model is acyclic.
           const Map map = encoding_.decode([&](Literal l) { return solver_.value(l); });
-          const auto cycle = find_cycle(structure_, map);
+          const auto cycle = find_directed_cycle(structure_, map);
           if (!cycle) return Verdict::satisfiable;
           solver_.add_clause(encoding_.cycle_cut(*cycle));
         }

@@ -62,6 +62,13 @@ struct MapSatEncodingOptions {
   // Guard the local conditions of each location by a selector variable: the clause is active
   // when the selector is assumed true. For explaining unbuildability by a core of locations.
   bool location_selectors = false;
+  // The clauses "a traversable incoming edge" and "a traversable outgoing edge" at each
+  // location. Off when the caller states them itself because traversability is not fixed:
+  // `termes repair` chooses the heights too (termes/repair.hpp). Every other clause is about
+  // directions only and holds whatever the heights, the face switch bounds included, as long as
+  // the caller's clauses give every location a traversable way in and out. Needs
+  // traversable_faces off (those faces are drawn from the target heights).
+  bool traversable_ways = true;
 };
 
 class MapSatEncoding {

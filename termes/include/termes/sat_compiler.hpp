@@ -15,9 +15,13 @@
 #include <vector>
 
 #include "termes/compiler.hpp"
+#include "termes/map.hpp"
 #include "termes/structure.hpp"
 
 namespace termes {
+
+class MapSatEncoding;
+class SatSolver;
 
 // "sat" in the registry.
 std::unique_ptr<Compiler> make_sat_compiler();
@@ -68,6 +72,16 @@ std::optional<ConflictingLocations> find_conflicting_locations(const Structure& 
 std::optional<bool> local_conditions_satisfiable(const Structure& structure,
                                                  std::span<const Index> locations,
                                                  const CompileOptions& options = {});
+
+// The first directed cycle of a map whose local conditions hold (its locations in edge order),
+// or nothing if the map is acyclic: what a lazy cycle cut excludes (MapSatEncoding::cycle_cut).
+std::optional<std::vector<Index>> find_directed_cycle(const Structure& structure, const Map& map);
+
+// "Away from the start": every edge's solver phase points up the potential d_start - d_exit
+// (breadth-first distances along the structure's traversable steps), so that on level ground the
+// first guess is already a valid map. Call after the encoding's clauses are written.
+void set_away_from_start_phases(const Structure& structure, const MapSatEncoding& encoding,
+                                SatSolver& solver);
 
 // One line per reason: "these k locations cannot be ordered together: ...".
 std::string describe(const Structure& structure, const ConflictingLocations& conflict);
