@@ -35,6 +35,7 @@ Command add_generate_command(CLI::App& parent);
 Command add_render_command(CLI::App& parent);
 Command add_optimize_command(CLI::App& parent);
 Command add_simulate_command(CLI::App& parent);
+Command add_repair_command(CLI::App& parent);
 
 // What a compile result's highlighted locations mean, for the legend of a picture.
 inline std::string highlight_meaning(const CompileResult& result) {

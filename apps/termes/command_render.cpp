@@ -1,14 +1,19 @@
-// `termes render STRUCTURE [MAP.json] [--compiler NAME] [--format ascii|svg] [--output FILE]`.
+// `termes render STRUCTURE [MAP.json] [--compiler NAME | --changes-from ORIGINAL.txt]
+//                [--format ascii|svg] [--output FILE]`.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+
+#include <fmt/format.h>
 
 #include "bfd/registry.hpp"
 #include "command.hpp"
 #include "front_end.hpp"
 #include "termes/construction_quality.hpp"
+#include "termes/input_error.hpp"
 #include "termes/map_json.hpp"
 #include "termes/render.hpp"
+#include "termes/repair.hpp"
 #include "termes/structure_format.hpp"
 #include "termes/validator.hpp"
 
@@ -19,6 +24,7 @@ struct RenderCommandOptions {
   std::string structure_path;
   std::string map_path;
   std::string compiler;
+  std::string changes_from;
   std::string format = "ascii";
   std::string output;
   double time_limit = 0;
@@ -40,6 +46,11 @@ Command add_render_command(CLI::App& parent) {
                   "(marked *) and why (on standard error)")
       ->check(CLI::IsMember(builtin_compilers().names()))
       ->excludes(app->get_option("MAP"));
+  app->add_option("--changes-from", options->changes_from,
+                  "ORIGINAL.txt: mark (*, and orange in SVG) the locations whose heights differ "
+                  "from this structure of the same grid, e.g. the input of `termes repair`, and "
+                  "list them in the title")
+      ->excludes(app->get_option("--compiler"));
   app->add_option("--format", options->format, "ascii or svg")
       ->check(CLI::IsMember({"ascii", "svg"}))
       ->capture_default_str();
@@ -76,6 +87,25 @@ Command add_render_command(CLI::App& parent) {
               map_file = read_map_file(options->map_path);
               require_same_structure(*map_file, structure, options->map_path);
               render.map = &map_file->map;
+            }
+            if (!options->changes_from.empty()) {
+              const Structure original = read_structure(options->changes_from, options->input);
+              if (original.rows() != structure.rows() || original.cols() != structure.cols())
+                throw InputError(options->changes_from, 1, 1, fmt::format(
+                    "has {} x {} cells, but {} has {} x {}: --changes-from needs the same grid",
+                    original.rows(), original.cols(), options->structure_path, structure.rows(),
+                    structure.cols()));
+              const std::vector<HeightChange> changes = height_changes(original, structure);
+              constexpr std::size_t listed = 10;
+              render.title = fmt::format("{} change{} from {}", changes.size(),
+                                         changes.size() == 1 ? "" : "s", options->changes_from);
+              for (std::size_t k = 0; k < changes.size(); ++k) {
+                render.highlighted.push_back(changes[k].location);
+                if (k < listed) render.title += (k ? ", " : ": ") + describe(structure, changes[k]);
+              }
+              if (changes.size() > listed)
+                render.title += fmt::format(" and {} more", changes.size() - listed);
+              render.highlight_meaning = "locations changed from " + options->changes_from;
             }
             if (options->format == "svg")
               warn_if_large_svg(structure, render.map || !options->compiler.empty(),

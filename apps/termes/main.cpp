@@ -1,4 +1,4 @@
-// `termes`: compile, validate, generate and render TERMES structures (docs/guide.md).
+// `termes`: compile, validate, generate, render and repair TERMES structures (docs/guide.md).
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Command> commands{
       add_compile_command(app), add_validate_command(app), add_generate_command(app),
-      add_render_command(app), add_optimize_command(app), add_simulate_command(app)};
+      add_render_command(app), add_optimize_command(app), add_simulate_command(app),
+      add_repair_command(app)};
   if (const auto status = termes::front_end::parse(app, argc, argv)) return *status;
   return termes::front_end::run<termes::InputError>("termes", [&] {
     for (const Command& command : commands)

@@ -148,15 +148,15 @@ class RepairFormula {
         next_variable_ += static_cast<int>(candidates_[v].size());
         changed.push_back(-first_height_variable_[v]);  // not the target
       }
-    written_ = encoding_.write(*solver_, &clock);
+    written_ = encoding_.write(*solver_, &clock) && write_height_choices(clock) &&
+               write_traversable_ways(clock);
     if (!written_) return;
-    write_height_choices();
-    write_traversable_ways();
     CappedTotalizer counter(*solver_, next_variable_, cap);
     at_least_ = counter.outputs(changed);
     extra_clauses_ += counter.clause_count();
     changeable_ = changed.size();
     set_phases();
+    written_ = !clock.should_stop_now(0);
   }
 
   bool written() const { return written_; }
@@ -191,9 +191,15 @@ class RepairFormula {
     solver_->add_clause(clause);
   }
 
-  void write_height_choices() {
+  // Every 4096 locations, whether the clock says to stop.
+  static bool stop_now(StopCondition& clock, Index v) {
+    return (v & 4095u) == 0 && clock.should_stop_now(0);
+  }
+
+  bool write_height_choices(StopCondition& clock) {
     std::vector<Literal> clause;
     for (Index v = 0; v < structure_.cell_count(); ++v) {
+      if (stop_now(clock, v)) return false;
       const std::size_t n = candidates_[v].size();
       if (n < 2) continue;
       clause.clear();
@@ -205,6 +211,7 @@ class RepairFormula {
           add(not_both);
         }
     }
+    return true;
   }
 
   static bool close(Height a, Height b) { return (a > b ? a - b : b - a) <= 1; }
@@ -266,11 +273,12 @@ class RepairFormula {
   // At every location but the start a traversable incoming edge, at every location but an exit
   // a traversable outgoing one (docs/compilers.md, "sat": with the rest of the encoding they give
   // Properties 3 and 4).
-  void write_traversable_ways() {
+  bool write_traversable_ways(StopCondition& clock) {
     edge_literal_.assign(encoding_.edges().count(), unset);
     dart_literal_.assign(2 * encoding_.edges().count(), 0);
     std::vector<Literal> clause;
     for (Index v = 0; v < structure_.cell_count(); ++v) {
+      if (stop_now(clock, v)) return false;
       if (!structure_.is_location(v)) continue;
       for (const bool incoming : {true, false}) {
         if (incoming ? structure_.is_start(v) : structure_.is_exit(v)) continue;
@@ -286,6 +294,7 @@ class RepairFormula {
         add(clause);  // empty: no candidates give v a way in (out), and no repair exists
       }
     }
+    return true;
   }
 
   void set_phases() {

@@ -1,0 +1,215 @@
+// `termes repair STRUCTURE [--max-changes K] [--changes raise|lower|any] [--max-step N]
+//                 [--keep LOCATIONS] [--time-limit S] [--output REPAIRED.txt] [--map MAP.json]`:
+// exit 0 repaired (or buildable as it is), 10 no repair within K changes, 11 undecided, 2 bad
+// input.
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "bfd/registry.hpp"
+#include "command.hpp"
+#include "front_end.hpp"
+#include "termes/input_error.hpp"
+#include "termes/map_json.hpp"
+#include "termes/repair.hpp"
+#include "termes/structure_format.hpp"
+
+namespace termes::cli {
+
+namespace {
+
+struct RepairCommandOptions {
+  std::string structure_path;
+  std::uint64_t max_changes = 0;
+  bool bounded = false;  // --max-changes given
+  std::string changes = "any";
+  unsigned max_step = 2;
+  std::vector<std::string> keep;
+  double time_limit = 0;
+  std::string output;
+  std::string map_path;
+  bool quiet = false;
+  bool statistics = false;
+  StructureInputOptions input;
+};
+
+// The locations of one --keep value: "R,C" or "(R,C)", several separated by blanks or ';'.
+std::vector<Index> parse_kept_locations(const std::string& text, const Structure& structure) {
+  std::vector<Index> kept;
+  std::size_t at = 0;
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument(fmt::format(
+        "--keep '{}': {} at character {}; expected locations as ROW,COL or (ROW,COL), "
+        "separated by blanks or ';'", text, what, at + 1));
+  };
+  const auto skip = [&](auto&& is_separator) {
+    while (at < text.size() && is_separator(text[at])) ++at;
+  };
+  const auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  const auto number = [&](const char* which) {
+    skip(blank);
+    const std::size_t first = at;
+    std::uint64_t value = 0;
+    while (at < text.size() && std::isdigit(static_cast<unsigned char>(text[at])) &&
+           value <= std::numeric_limits<std::uint32_t>::max())
+      value = 10 * value + static_cast<std::uint64_t>(text[at++] - '0');
+    if (at == first) fail(fmt::format("expected the {} number", which));
+    if (value > std::numeric_limits<std::uint32_t>::max()) fail(fmt::format("the {} is too large", which));
+    skip(blank);
+    return value;
+  };
+  for (;;) {
+    skip([&](char c) { return blank(c) || c == ';'; });
+    if (at == text.size()) break;
+    const bool parenthesis = text[at] == '(';
+    if (parenthesis) ++at;
+    const std::uint64_t row = number("row");
+    if (at == text.size() || text[at] != ',') fail("expected ',' between row and column");
+    ++at;
+    const std::uint64_t col = number("column");
+    if (parenthesis) {
+      if (at == text.size() || text[at] != ')') fail("expected ')'");
+      ++at;
+    }
+    if (!structure.in_grid(static_cast<std::int64_t>(row), static_cast<std::int64_t>(col)))
+      throw std::invalid_argument(fmt::format(
+          "--keep: ({},{}) is outside the grid of {} rows and {} columns", row, col,
+          structure.rows(), structure.cols()));
+    const Index v = structure.index(static_cast<std::uint32_t>(row), static_cast<std::uint32_t>(col));
+    if (!structure.is_location(v))
+      throw std::invalid_argument(fmt::format(
+          "--keep: ({},{}) is not a location (the structure has no brick there)", row, col));
+    kept.push_back(v);
+  }
+  return kept;
+}
+
+HeightChangeDirection direction_from_name(const std::string& name) {
+  if (name == "raise") return HeightChangeDirection::raise;
+  if (name == "lower") return HeightChangeDirection::lower;
+  return HeightChangeDirection::any;
+}
+
+}  // namespace
+
+Command add_repair_command(CLI::App& parent) {
+  auto options = std::make_shared<RepairCommandOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "repair", "Change as few target heights as possible to make a structure buildable");
+  app->footer(
+      "Writes the repaired structure (standard output unless --output) and lists the changes "
+      "on standard error as '(r,c): 3 -> 2'. The start and the exits are never changed. A "
+      "changed location takes a candidate height: within --max-step bricks of its target, or "
+      "within one brick of a neighbour's target. Every repaired structure is checked by the "
+      "exact compiler and the validator.\n"
+      "Exit status: 0 repaired (no changes if the structure is buildable as it is); 10 proved "
+      "that no repair with at most --max-changes changes exists (or none at all among the "
+      "candidate heights); 11 undecided (the time limit was reached); 2 bad input.");
+  app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for standard input)")
+      ->required();
+  CLI::Option* max_changes = app->add_option("--max-changes", options->max_changes,
+                  "give up (exit 10, with a proof) when more than K changed locations are needed; "
+                  "default: no bound")
+      ->check(front_end::whole_number(0, 1u << 30));
+  app->add_option("--changes", options->changes,
+                  "raise (only add bricks), lower (only remove bricks, never below one) or any")
+      ->check(CLI::IsMember({"raise", "lower", "any"}))
+      ->capture_default_str();
+  app->add_option("--max-step", options->max_step,
+                  "a change moves a height by at most this many bricks (besides matching a "
+                  "neighbour's height within one)")
+      ->check(front_end::whole_number(1, 1000))
+      ->capture_default_str();
+  app->add_option("--keep", options->keep,
+                  "locations never to change, as ROW,COL or (ROW,COL), several separated by "
+                  "blanks or ';'; may be repeated");
+  app->add_option("--time-limit", options->time_limit,
+                  "seconds for the whole command, the check by exact included; 0 means no limit")
+      ->check(front_end::non_negative_number())
+      ->capture_default_str();
+  app->add_option("--output", options->output,
+                  "write the repaired structure here instead of standard output");
+  app->add_option("--map", options->map_path, "also write a map of the repaired structure here");
+  app->add_flag("--quiet", options->quiet, "no summary, no list of changes, no progress display");
+  app->add_flag("--statistics", options->statistics,
+                "also print the repair's counters on standard error, one 'name: value' per line");
+  add_structure_input_options(*app, options->input);
+  return {app, [options, max_changes] {
+            options->bounded = max_changes->count() > 0;
+            const auto started = std::chrono::steady_clock::now();
+            check_output_path(options->output);
+            check_output_path(options->map_path);
+            options->input.quiet = options->quiet;
+            const Structure structure = read_structure(options->structure_path, options->input);
+            if (const std::string problem = structure_problem(structure); !problem.empty())
+              throw InputError(options->structure_path, 1, 1, problem);
+            RepairOptions repair;
+            if (options->bounded) repair.max_changes = options->max_changes;
+            repair.direction = direction_from_name(options->changes);
+            repair.max_step = options->max_step;
+            for (const std::string& text : options->keep)
+              for (const Index v : parse_kept_locations(text, structure)) repair.keep.push_back(v);
+            if (options->time_limit > 0)
+              repair.limits.time_limit_seconds = std::max(
+                  1e-3, options->time_limit -
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                          started)
+                                .count());
+            const bool show_progress = !options->quiet && stderr_is_terminal();
+            if (show_progress)
+              repair.limits.progress = [](const CompileProgress& p) {
+                if (p.phase == "repair")
+                  std::fprintf(stderr, "\rrepair: fewer than %llu changes are impossible  %.1f s   ",
+                               static_cast<unsigned long long>(p.done), p.seconds);
+                else
+                  std::fprintf(stderr, "\rrepair: %.*s  %.1f s   ",
+                               static_cast<int>(p.phase.size()), p.phase.data(), p.seconds);
+                std::fflush(stderr);
+              };
+            const RepairResult result =
+                repair_structure(structure, repair, *builtin_compilers().find("exact"));
+            if (show_progress) std::fprintf(stderr, "\r\033[K");
+
+            if (result.status == RepairStatus::repaired) {
+              write_output(options->output, format_structure(*result.structure));
+              if (!options->map_path.empty())
+                write_output(options->map_path,
+                             format_map_json(*result.structure, *result.map,
+                                             {{"repaired_from", options->structure_path},
+                                              {"changes", result.changes.size()}}));
+            }
+            if (!options->quiet) {
+              std::string summary;
+              if (result.status == RepairStatus::repaired)
+                summary = result.changes.empty()
+                              ? "repair: buildable as it is, nothing changed"
+                              : fmt::format("repair: {} change{} (proved the fewest)",
+                                            result.changes.size(),
+                                            result.changes.size() == 1 ? "" : "s");
+              else if (result.status == RepairStatus::none_within_limit)
+                summary = "repair: no repair within the limit";
+              else
+                summary = "repair: undecided";
+              std::cerr << fmt::format("{} ({} locations) in {:.3f} s\n", summary,
+                                       structure.location_count(), result.statistics.seconds);
+              for (const HeightChange& change : result.changes)
+                std::cerr << describe(structure, change) << '\n';
+              if (!result.reason.empty()) std::cerr << result.reason << '\n';
+            }
+            if (options->statistics)
+              for (const auto& [key, value] : result.statistics.extra)
+                std::cerr << key << ": " << value << '\n';
+            switch (result.status) {
+              case RepairStatus::repaired: return exit_ok;
+              case RepairStatus::none_within_limit: return exit_unbuildable;
+              case RepairStatus::undecided: return exit_undecided;
+            }
+            return exit_internal_error;
+          }};
+}
+
+}  // namespace termes::cli
