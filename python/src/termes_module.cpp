@@ -33,6 +33,7 @@
 #include "termes/probabilities.hpp"
 #include "termes/probability_check.hpp"
 #include "termes/render.hpp"
+#include "termes/repair.hpp"
 #include "termes/simulation.hpp"
 #include "termes/structure.hpp"
 #include "termes/structure_format.hpp"
@@ -377,6 +378,51 @@ py::dict statistics_dict(const CompileStatistics& s) {
   return d;
 }
 
+struct PyRepair {
+  std::string status;  // to_string(RepairStatus)
+  std::optional<Structure> structure;
+  std::optional<PyMap> map;
+  std::vector<py::tuple> changes;  // ((r, c), from, to)
+  std::size_t lower_bound = 0;
+  std::string reason;
+  CompileStatistics statistics;
+};
+
+PyRepair repair(const Structure& structure, std::optional<std::size_t> max_changes,
+                const std::string& changes, unsigned max_step, const std::vector<CellTuple>& keep,
+                double time_limit) {
+  require_well_formed(structure);
+  if (time_limit < 0 || !std::isfinite(time_limit))
+    throw std::invalid_argument("time_limit must be a non-negative number of seconds");
+  if (max_step < 1) throw std::invalid_argument("max_step must be at least 1");
+  RepairOptions options;
+  options.max_changes = max_changes;
+  if (changes == "raise") options.direction = HeightChangeDirection::raise;
+  else if (changes == "lower") options.direction = HeightChangeDirection::lower;
+  else if (changes != "any")
+    throw std::invalid_argument("changes must be 'raise', 'lower' or 'any', not '" + changes + "'");
+  options.max_step = max_step;
+  for (const CellTuple& cell : keep) options.keep.push_back(index_of(structure, cell, "kept cell"));
+  std::atomic<bool> cancel{false};
+  options.limits.time_limit_seconds = time_limit;
+  options.limits.cancel = &cancel;
+  RepairResult result = run_interruptibly(cancel, [structure, &options] {
+    return repair_structure(structure, options, *builtin_compilers().find("exact"));
+  });
+  PyRepair out;
+  out.status = to_string(result.status);
+  for (const HeightChange& c : result.changes)
+    out.changes.push_back(py::make_tuple(cell_tuple(structure, c.location), c.from, c.to));
+  if (result.structure) {
+    out.map = PyMap{*result.structure, std::move(*result.map), {}};
+    out.structure = std::move(result.structure);
+  }
+  out.lower_bound = result.lower_bound;
+  out.reason = std::move(result.reason);
+  out.statistics = std::move(result.statistics);
+  return out;
+}
+
 PyValidation validate(const Structure& structure, const PyMap& map) {
   require_well_formed(structure);
   require_same_grid(structure, map);
@@ -668,6 +714,27 @@ PYBIND11_MODULE(_termes, m) {
         py::arg("time_limit"), py::arg("node_limit"), py::arg("seed"), py::arg("parameters"),
         py::arg("variable_ordering"), py::arg("value_ordering"), py::arg("explanation_seconds"),
         py::arg("memory_limit_mb"));
+
+  py::class_<PyRepair>(m, "Repair", "What repair() returned.")
+      .def_readonly("status", &PyRepair::status,
+                    "'repaired', 'none-within-limit' (proved) or 'undecided' (time limit)")
+      .def_readonly("structure", &PyRepair::structure, "The repaired structure, or None.")
+      .def_readonly("map", &PyRepair::map, "A valid map of the repaired structure, or None.")
+      .def_readonly("changes", &PyRepair::changes,
+                    "((r, c), old height, new height) per changed location, in index order")
+      .def_readonly("lower_bound", &PyRepair::lower_bound,
+                    "No repair with fewer changes exists (proved).")
+      .def_readonly("reason", &PyRepair::reason)
+      .def_property_readonly("stats", [](const PyRepair& r) { return statistics_dict(r.statistics); })
+      .def("__repr__", [](const PyRepair& r) {
+        return "<termes.Repair " + r.status + ", " + std::to_string(r.changes.size()) +
+               " changes>";
+      });
+  m.def("repair", &repair, py::arg("structure"), py::arg("max_changes") = py::none(),
+        py::arg("changes") = "any", py::arg("max_step") = RepairOptions{}.max_step,
+        py::arg("keep") = std::vector<CellTuple>{}, py::arg("time_limit") = 0.0,
+        "The buildable structure with the fewest changed locations (docs/guide.md, 'termes "
+        "repair'); every repaired structure is checked by exact and the validator.");
 
   py::class_<PyValidation>(m, "Validation", "The validator's report; unpacks as (valid, lines).")
       .def_readonly("valid", &PyValidation::valid)

@@ -20,6 +20,8 @@ from ._termes import (  # noqa: F401  (re-exported API)
     max_height,
     optimize,
     read_map,
+    Repair,
+    repair,
     simulate,
     validate,
 )
@@ -29,7 +31,7 @@ __version__ = getattr(_termes, "__version__", "0")
 __all__ = [
     "Generated", "InputError", "Map", "Result", "Simulation", "Structure", "Validation",
     "compile", "compilers", "default_compiler", "generate", "max_height", "optimize",
-    "read_map", "simulate", "validate",
+    "read_map", "Repair", "repair", "simulate", "validate",
 ]
 
 
