@@ -28,3 +28,7 @@ target_link_libraries(exact-performance PRIVATE termes_bfd CLI11::CLI11 termes_w
 # bench/quality: the construction-quality measures against the simulator (docs/results.md).
 add_executable(quality-vs-simulation quality/quality_vs_simulation.cpp)
 target_link_libraries(quality-vs-simulation PRIVATE termes_bfd CLI11::CLI11 termes_warnings)
+
+# bench/repair: termes repair on unbuildable random and terrain structures (docs/results.md).
+add_executable(repair-bench repair/repair_bench.cpp)
+target_link_libraries(repair-bench PRIVATE termes_bfd CLI11::CLI11 termes_warnings)

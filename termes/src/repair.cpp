@@ -134,27 +134,22 @@ class CappedTotalizer {
 class RepairFormula {
  public:
   RepairFormula(const Structure& structure, const std::vector<std::vector<Height>>& candidates,
-                bool face_switches, std::size_t cap, StopCondition& clock)
+                bool face_switches, StopCondition& clock)
       : structure_(structure),
         candidates_(candidates),
         encoding_(structure, encoding_options(face_switches)),
         solver_(std::make_unique<SatSolver>(&clock, "repair")) {
     next_variable_ = encoding_.variable_count() + 1;
     first_height_variable_.assign(structure.cell_count(), 0);
-    std::vector<Literal> changed;
     for (Index v = 0; v < structure.cell_count(); ++v)
       if (candidates_[v].size() > 1) {
         first_height_variable_[v] = next_variable_;
         next_variable_ += static_cast<int>(candidates_[v].size());
-        changed.push_back(-first_height_variable_[v]);  // not the target
+        unchanged_.push_back(first_height_variable_[v]);  // the target
       }
     written_ = encoding_.write(*solver_, &clock) && write_height_choices(clock) &&
                write_traversable_ways(clock);
     if (!written_) return;
-    CappedTotalizer counter(*solver_, next_variable_, cap);
-    at_least_ = counter.outputs(changed);
-    extra_clauses_ += counter.clause_count();
-    changeable_ = changed.size();
     set_phases();
     written_ = !clock.should_stop_now(0);
   }
@@ -162,9 +157,15 @@ class RepairFormula {
   bool written() const { return written_; }
   SatSolver& solver() { return *solver_; }
   const MapSatEncoding& encoding() const { return encoding_; }
-  std::size_t changeable() const { return changeable_; }
-  // The literal "more than k locations changed", or 0 if the counter does not reach that far.
-  Literal more_than(std::size_t k) const { return k < at_least_.size() ? at_least_[k] : 0; }
+  // Per changeable location the literal "it keeps its target height", in location order.
+  const std::vector<Literal>& unchanged() const { return unchanged_; }
+  // A counter over `inputs` (written now): output j is implied by "at least j + 1 true".
+  std::vector<Literal> add_counter(std::span<const Literal> inputs, std::size_t cap) {
+    CappedTotalizer counter(*solver_, next_variable_, cap);
+    std::vector<Literal> at_least = counter.outputs(inputs);
+    extra_clauses_ += counter.clause_count();
+    return at_least;
+  }
   int variable_count() const { return next_variable_ - 1; }
   std::uint64_t clause_count() const { return encoding_.clause_count() + extra_clauses_; }
 
@@ -313,8 +314,7 @@ class RepairFormula {
   std::vector<int> first_height_variable_;  // per cell; 0 for a fixed location
   std::vector<Literal> edge_literal_;        // per edge: never, always, a variable or unset
   std::vector<Literal> dart_literal_;        // per dart: "traversable and points this way", or 0
-  std::vector<Literal> at_least_;
-  std::size_t changeable_ = 0;
+  std::vector<Literal> unchanged_;
   std::uint64_t extra_clauses_ = 0;
   bool written_ = false;
 };
@@ -367,23 +367,21 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     }
 
   const auto begin = std::chrono::steady_clock::now();
+  std::vector<std::vector<Literal>> cuts;  // cycle cuts
+  std::uint64_t solve_calls = 0, counters = 0;
   double encode_seconds = 0;
-  std::size_t cap = options.max_changes ? *options.max_changes + 1 : 4;
   std::unique_ptr<RepairFormula> formula;
-  std::vector<std::vector<Literal>> cuts;  // cycle cuts, kept when the formula is rebuilt
-  std::uint64_t conflicts = 0, solve_calls = 0, rebuilds = 0, clauses = 0;
-  int variables = 0;
   const auto record = [&] {
     stats.extra = {{"candidate_heights", static_cast<double>(candidate_count)},
-                   {"variables", variables},
-                   {"clauses", static_cast<double>(clauses)},
-                   {"conflicts", static_cast<double>(conflicts)},
+                   {"variables", formula ? formula->variable_count() : 0},
+                   {"clauses", formula ? static_cast<double>(formula->clause_count()) : 0},
+                   {"conflicts", formula ? static_cast<double>(formula->solver().conflicts()) : 0},
                    {"solve_calls", static_cast<double>(solve_calls)},
                    {"cycle_cuts", static_cast<double>(cuts.size())},
-                   {"counter_rebuilds", static_cast<double>(rebuilds)},
+                   {"counters", static_cast<double>(counters)},
                    {"encode_seconds", encode_seconds},
                    {"seconds", seconds_since(begin)}};
-    stats.nodes = conflicts;
+    stats.nodes = formula ? formula->solver().conflicts() : 0;
     stats.seconds = seconds_since(begin);
   };
   const auto stopped = [&](const std::string& where) {
@@ -393,67 +391,109 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     record();
     return result;
   };
+  const std::string candidates_named = fmt::format(
+      "each change to a candidate height: within {} of the target or within one of a "
+      "neighbour's target{}",
+      options.max_step,
+      options.direction == HeightChangeDirection::any
+          ? ""
+          : fmt::format(", {} only", to_string(options.direction)));
 
+  clock.report("encoding", 0, 0);
+  formula = std::make_unique<RepairFormula>(structure, candidates, options.face_switches, clock);
+  encode_seconds = seconds_since(begin);
+  if (!formula->written()) return stopped("while writing the repair formula");
+  SatSolver& solver = formula->solver();
+  std::vector<Literal> changed;
+  for (const Literal l : formula->unchanged()) changed.push_back(-l);
+
+  // Linear search: one counter over every changed literal, bounded by "not more than K".
+  std::size_t cap = options.max_changes ? *options.max_changes + 1 : 4;
+  std::vector<Literal> more_than;  // more_than[k]: more than k locations changed
+  // Core-guided search (OLL: Andres, Kaufmann, Matheis and Schaub, ICLP 2012; Morgado, Dodaro
+  // and Marques-Silva, CP 2014): every location starts assumed unchanged; each unsatisfiable
+  // core of those assumptions proves one more change necessary and is relaxed by a counter over
+  // its literals that allows one of them, and one more each time that counter's bound is itself
+  // in a core.
+  struct Relaxation {
+    std::vector<Literal> inputs;    // literals "violated": a location changed, a bound exceeded
+    std::vector<Literal> at_least;  // the counter's outputs (cut at a cap)
+    std::size_t allowed = 1;        // assumed: not more than this many inputs true
+  };
+  std::vector<Relaxation> relaxations;
+  std::vector<Literal> kept_unchanged;  // the locations still assumed unchanged
+  const bool core_guided = options.search == RepairSearch::core_guided;
+  if (core_guided) kept_unchanged = formula->unchanged();
+
+  std::vector<Literal> assumptions;
   for (;;) {
     if (options.max_changes && result.lower_bound > *options.max_changes) {
       result.status = RepairStatus::none_within_limit;
-      result.reason = fmt::format(
-          "no repair with at most {} change{} exists (each change to a candidate height: "
-          "within {} of the target or within one of a neighbour's target{})",
-          *options.max_changes, *options.max_changes == 1 ? "" : "s", options.max_step,
-          options.direction == HeightChangeDirection::any
-              ? ""
-              : fmt::format(", {} only", to_string(options.direction)));
+      result.reason = fmt::format("no repair with at most {} change{} exists ({})",
+                                  *options.max_changes, *options.max_changes == 1 ? "" : "s",
+                                  candidates_named);
       record();
       return result;
     }
-    if (!formula || (formula->more_than(result.lower_bound) == 0 &&
-                     result.lower_bound < formula->changeable())) {
-      // A counter reaching past the bound: twice the cap (the clauses are rewritten).
-      if (formula) {
+    assumptions.clear();
+    if (core_guided) {
+      assumptions = kept_unchanged;
+      for (const Relaxation& r : relaxations)
+        if (r.allowed < r.at_least.size()) assumptions.push_back(-r.at_least[r.allowed]);
+    } else {
+      if (result.lower_bound >= more_than.size() && result.lower_bound < changed.size()) {
+        // A counter reaching past the bound (the old one stays, true and unused).
         cap = std::max(2 * cap, result.lower_bound + 1);
-        conflicts += formula->solver().conflicts();
-        ++rebuilds;
+        more_than = formula->add_counter(changed, cap);
+        ++counters;
       }
-      const auto encode_begin = std::chrono::steady_clock::now();
-      clock.report("encoding", 0, 0);
-      formula = std::make_unique<RepairFormula>(structure, candidates, options.face_switches,
-                                                cap, clock);
-      encode_seconds += seconds_since(encode_begin);
-      variables = formula->variable_count();
-      clauses = formula->clause_count();
-      if (!formula->written()) return stopped("while writing the repair formula");
-      for (const auto& cut : cuts) formula->solver().add_clause(cut);
+      if (result.lower_bound < more_than.size()) assumptions.push_back(-more_than[result.lower_bound]);
     }
-    SatSolver& solver = formula->solver();
-    std::vector<Literal> assumptions;
-    if (const Literal more = formula->more_than(result.lower_bound); more != 0)
-      assumptions.push_back(-more);
     ++solve_calls;
     const SatSolver::Outcome outcome = solver.solve(assumptions);
-    if (outcome == SatSolver::Outcome::stopped) {
-      conflicts += solver.conflicts();
-      formula.reset();
-      return stopped(fmt::format("while looking for a repair with {} changes",
-                                 result.lower_bound));
-    }
+    if (outcome == SatSolver::Outcome::stopped)
+      return stopped(fmt::format("while looking for a repair with {} changes", result.lower_bound));
     if (outcome == SatSolver::Outcome::unsatisfiable) {
-      if (assumptions.empty() || !solver.failed(assumptions.front())) {
-        // Unsatisfiable without the bound: no choice among the candidates repairs it.
+      std::vector<Literal> core;
+      for (const Literal a : assumptions)
+        if (solver.failed(a)) core.push_back(a);
+      if (core.empty()) {
+        // Unsatisfiable without any assumption: no choice among the candidates repairs it.
         result.status = RepairStatus::none_within_limit;
         result.reason = fmt::format(
-            "no choice of candidate heights (within {} of the target or within one of a "
-            "neighbour's target{}) makes the structure buildable",
-            options.max_step,
-            options.direction == HeightChangeDirection::any
-                ? ""
-                : fmt::format(", {} only", to_string(options.direction)));
-        conflicts += solver.conflicts();
+            "no choice of candidate heights makes the structure buildable ({})", candidates_named);
         record();
         return result;
       }
       ++result.lower_bound;
       clock.report("repair", result.lower_bound, 0);
+      if (!core_guided) continue;
+      std::vector<Literal> violated;
+      for (const Literal a : core) {
+        if (const auto it = std::find(kept_unchanged.begin(), kept_unchanged.end(), a);
+            it != kept_unchanged.end()) {
+          kept_unchanged.erase(it);
+          violated.push_back(-a);
+          continue;
+        }
+        for (Relaxation& r : relaxations)
+          if (r.allowed < r.at_least.size() && -r.at_least[r.allowed] == a) {
+            violated.push_back(r.at_least[r.allowed]);
+            ++r.allowed;
+            if (r.allowed == r.at_least.size() && r.at_least.size() < r.inputs.size()) {
+              r.at_least = formula->add_counter(r.inputs, 2 * r.at_least.size());
+              ++counters;
+            }
+            break;
+          }
+      }
+      if (violated.size() > 1) {
+        Relaxation r;
+        r.inputs = std::move(violated);
+        r.at_least = formula->add_counter(r.inputs, std::min<std::size_t>(r.inputs.size(), 8));
+        ++counters;
+        relaxations.push_back(std::move(r));
+      }
       continue;
     }
     Structure repaired = structure;
@@ -466,7 +506,6 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
         solver.add_clause(cuts.back());
         continue;
       }
-    conflicts += solver.conflicts();
     const ValidationReport report = validate_map(repaired, map);
     if (!report.valid())
       throw std::logic_error("repair: the formula's model is not a valid map of the repaired "
@@ -476,6 +515,7 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
       throw std::logic_error(fmt::format(
           "repair: {} changes found where fewer than {} were proved impossible and at most {} "
           "allowed", result.changes.size(), result.lower_bound, result.lower_bound));
+    record();
     formula.reset();  // its memory, before exact runs
 
     // The independent check: the registry's exact compiler must find a map too.
@@ -505,8 +545,8 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     result.status = RepairStatus::repaired;
     result.structure = std::move(repaired);
     result.map = std::move(map);
-    record();
     stats.extra.emplace_back("check_seconds", seconds_since(check_begin));
+    stats.seconds = seconds_since(begin);
     return result;
   }
 }

@@ -164,6 +164,10 @@ TEST_CASE("repair: fewest changes and 'none within K' agree with brute force", "
     INFO(format_structure(s) << "direction " << to_string(options.direction));
     const RepairResult r = repair_structure(s, options, exact());
     REQUIRE(r.status != RepairStatus::undecided);
+    options.search = RepairSearch::linear;
+    const RepairResult linear = repair_structure(s, options, exact());
+    CHECK(linear.status == r.status);
+    CHECK(linear.lower_bound == r.lower_bound);
     if (r.status == RepairStatus::repaired) {
       ++repaired;
       check_repaired(s, r, options);
@@ -187,6 +191,7 @@ TEST_CASE("repair: two changes, cross-checked by brute force", "[repair]") {
     RepairOptions options;
     options.max_changes = 2;
     options.max_step = 1;
+    options.search = trial % 2 ? RepairSearch::linear : RepairSearch::core_guided;
     const RepairResult r = repair_structure(s, options, exact());
     REQUIRE(r.status != RepairStatus::undecided);
     if (r.status == RepairStatus::repaired) {
@@ -214,13 +219,28 @@ TEST_CASE("repair: rafts, random-unbuildable, and buildable ones with a broken l
     check_repaired(s, r);
     REQUIRE_FALSE(r.changes.empty());
     if (r.changes.size() <= 2) CHECK_FALSE(some_repair_within(s, r.changes.size() - 1, {}));
+    RepairOptions linear;
+    linear.search = RepairSearch::linear;
+    CHECK(repair_structure(s, linear, exact()).changes.size() == r.changes.size());
   }
+  // Random-unbuildable structures need one to four changes: the core-guided and the linear
+  // search must agree on how many.
   GeneratorOptions g;
+  g.size = 12;
+  RepairOptions linear;
+  linear.search = RepairSearch::linear;
+  std::size_t most = 0;
+  for (g.seed = 1; g.seed <= 8; ++g.seed) {
+    const Structure unbuildable = generate(Family::random_unbuildable, g).structure;
+    const RepairResult repaired = repair_structure(unbuildable, {}, exact());
+    check_repaired(unbuildable, repaired);
+    CHECK_FALSE(repaired.changes.empty());
+    CHECK(repair_structure(unbuildable, linear, exact()).changes.size() == repaired.changes.size());
+    most = std::max(most, repaired.changes.size());
+  }
+  CHECK(most >= 3);
   g.size = 8;
-  const Structure unbuildable = generate(Family::random_unbuildable, g).structure;
-  const RepairResult repaired = repair_structure(unbuildable, {}, exact());
-  check_repaired(unbuildable, repaired);
-  CHECK_FALSE(repaired.changes.empty());
+  g.seed = 1;
 
   // A buildable structure with one location raised by two bricks: lowering it back is a
   // candidate, so one change is always enough, and none is not (when it became unbuildable).

@@ -7,10 +7,12 @@
 // only through traversability: Property 2, the start and exit roles and acyclicity (the faces'
 // cycle clauses) are about directions alone. So each changeable location gets a one-hot choice
 // among its candidate heights, each edge a literal "traversable" implied by the two choices, and
-// the local conditions "a traversable way in / out" are stated over those literals. A totalizer
-// (Bailleux and Boufkhad, CP 2003) counts the changed locations, and CaDiCaL is asked under
-// assumptions for at most 0, 1, 2, ... changes: the first bound that is satisfiable is the
-// minimum, each unsatisfiable one below it a proof.
+// the local conditions "a traversable way in / out" are stated over those literals. The fewest
+// changed locations are found with CaDiCaL under assumptions, core-guided by default (each
+// unsatisfiable core of "these locations keep their heights" proves one more change necessary,
+// and is relaxed by a totalizer, Bailleux and Boufkhad, CP 2003), or linearly (one totalizer
+// over all locations, at most 0, 1, 2, ... changes). Either way the first satisfiable call is a
+// repair with the minimum number of changes, and the unsatisfiable ones before it the proof.
 #pragma once
 
 #include <cstddef>
@@ -32,6 +34,16 @@ enum class HeightChangeDirection {
 };
 const char* to_string(HeightChangeDirection direction);
 
+// How the fewest changes are searched for; both are exact (docs/compilers.md, "repair").
+enum class RepairSearch {
+  // Unsatisfiable cores of "these locations keep their heights" each prove one more change
+  // necessary and are relaxed one by one (OLL); independent defects are then proved one at a
+  // time instead of all together.
+  core_guided,
+  // One counter over all locations, asked for at most 0, 1, 2, ... changes.
+  linear,
+};
+
 struct RepairOptions {
   // Prove "no repair" once this many changes do not suffice; none: search until one is found
   // (or it is proved that no choice among the candidates repairs the structure).
@@ -43,6 +55,7 @@ struct RepairOptions {
   unsigned max_step = 2;
   // Locations that keep their target height (besides the start and the exits, which always do).
   std::vector<Index> keep;
+  RepairSearch search = RepairSearch::core_guided;
   // The implied face switch bounds of the encoding (on by default; a switch for measuring).
   bool face_switches = true;
   // Time limit, cancellation, progress and seed for the whole repair, the check by `checker`
