@@ -162,12 +162,9 @@ Command add_repair_command(CLI::App& parent) {
             const bool show_progress = !options->quiet && stderr_is_terminal();
             if (show_progress)
               repair.limits.progress = [](const CompileProgress& p) {
-                if (p.phase == "repair")
-                  std::fprintf(stderr, "\rrepair: fewer than %llu changes are impossible  %.1f s   ",
-                               static_cast<unsigned long long>(p.done), p.seconds);
-                else
-                  std::fprintf(stderr, "\rrepair: %.*s  %.1f s   ",
-                               static_cast<int>(p.phase.size()), p.phase.data(), p.seconds);
+                std::fprintf(stderr, "\rrepair: %.*s %llu  %.1f s   ",
+                             static_cast<int>(p.phase.size()), p.phase.data(),
+                             static_cast<unsigned long long>(p.done), p.seconds);
                 std::fflush(stderr);
               };
             const RepairResult result =

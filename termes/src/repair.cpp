@@ -138,7 +138,7 @@ class RepairFormula {
       : structure_(structure),
         candidates_(candidates),
         encoding_(structure, encoding_options(face_switches)),
-        solver_(std::make_unique<SatSolver>(&clock, "repair")) {
+        solver_(std::make_unique<SatSolver>(&clock, "repair search")) {
     next_variable_ = encoding_.variable_count() + 1;
     first_height_variable_.assign(structure.cell_count(), 0);
     for (Index v = 0; v < structure.cell_count(); ++v)
@@ -348,8 +348,21 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
           v < structure.cell_count() ? format_cell(structure, v) : "#" + std::to_string(v)));
     keep[v] = 1;
   }
-  StopCondition clock(options.limits);
   RepairResult result;
+  // The solver's progress reports (its conflicts) name the lower bound reached so far.
+  CompileOptions limits = options.limits;
+  std::string phase;
+  if (options.limits.progress)
+    limits.progress = [&](const CompileProgress& p) {
+      CompileProgress named = p;
+      if (p.phase == "repair search") {
+        phase = fmt::format("at least {} change{} needed; conflicts", result.lower_bound,
+                            result.lower_bound == 1 ? "" : "s");
+        named.phase = phase;
+      }
+      options.limits.progress(named);
+    };
+  StopCondition clock(limits);
   auto& stats = result.statistics;
   if (!location_graph_connected(structure)) {
     result.status = RepairStatus::none_within_limit;
@@ -466,7 +479,6 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
         return result;
       }
       ++result.lower_bound;
-      clock.report("repair", result.lower_bound, 0);
       if (!core_guided) continue;
       std::vector<Literal> violated;
       for (const Literal a : core) {
@@ -519,7 +531,7 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     formula.reset();  // its memory, before exact runs
 
     // The independent check: the registry's exact compiler must find a map too.
-    CompileOptions check = options.limits;
+    CompileOptions check = options.limits;  // without the progress display
     check.parameters.clear();
     check.variable_ordering.clear();
     check.value_ordering.clear();
