@@ -128,9 +128,9 @@ class CappedTotalizer {
   std::uint64_t clause_count_ = 0;
 };
 
-// The repair formula for one cap of the counter: the face encoding without its traversable
-// ways, the height choices, the traversability of each edge as a function of them, the ways
-// stated over those, and the counter over the changed locations.
+// The repair formula: the face encoding without its traversable ways, the height choices, the
+// traversability of each edge as a function of them, and the ways stated over those. The search
+// adds the counters it needs (add_counter) to the same solver.
 class RepairFormula {
  public:
   RepairFormula(const Structure& structure, const std::vector<std::vector<Height>>& candidates,
