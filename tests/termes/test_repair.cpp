@@ -175,6 +175,20 @@ TEST_CASE("repair: fewest changes and 'none within K' agree with brute force", "
     } else {
       ++none;
       CHECK_FALSE(some_repair_within(s, 1, options));
+      // With one change the candidates miss nothing (docs/compilers.md, "repair"): no height
+      // at all, within the direction, makes a single changed location enough.
+      for (Index v = 0; v < s.cell_count(); ++v) {
+        if (!s.is_location(v) || s.is_start(v) || s.is_exit(v)) continue;
+        for (Height h = 1; h <= 8; ++h) {
+          if (h == s.height(v) ||
+              (options.direction == HeightChangeDirection::raise && h < s.height(v)) ||
+              (options.direction == HeightChangeDirection::lower && h > s.height(v)))
+            continue;
+          Structure changed = s;
+          changed.set_height(v, h);
+          CHECK_FALSE(buildable(changed));
+        }
+      }
     }
   }
   CHECK(unbuildable_seen == 30);
@@ -265,14 +279,21 @@ TEST_CASE("repair: rafts, random-unbuildable, and buildable ones with a broken l
 }
 
 TEST_CASE("repair: the start beside a hole (cycle cuts) and several exits", "[repair]") {
-  // The start (1,1) lies on the face around the hole (1,2), not on the outer face: cycles
-  // around it are cut lazily. The tower of 3 at (3,3) has no way in.
-  const Structure s = parse_structure(
-      "1 1 1 1 1\n1 1S . 1 1\n1 1 1 1 1\n1 1 1 3 1\n1E 1 1 1 1E\n", "inner-start");
-  REQUIRE_FALSE(buildable(s));
-  const RepairResult r = repair_structure(s, {}, exact());
-  check_repaired(s, r);
-  CHECK(r.changes.size() == 1);
+  // The start lies on the face around the hole east of it, not on the outer face: cycles around
+  // it have no directed face and are cut lazily. The tower of 3 has no way in.
+  double cuts = 0;
+  for (const char* text : {"1 1 1 1 1\n1 1S . 1 1\n1 1 1 1 1\n1 1 1 3 1\n1E 1 1 1 1E\n",
+                           "1 1 1 1\n1 1S . 1\n1 1 1 3\n1 1 1 1E\n"}) {
+    const Structure s = parse_structure(text, "inner-start");
+    INFO(text);
+    REQUIRE_FALSE(buildable(s));
+    const RepairResult r = repair_structure(s, {}, exact());
+    check_repaired(s, r);
+    CHECK(r.changes.size() == 1);
+    for (const auto& [key, value] : r.statistics.extra)
+      if (key == "cycle_cuts") cuts += value;
+  }
+  CHECK(cuts >= 1);  // the lazy cuts were exercised (one on the second, with CaDiCaL 1.5.3)
 }
 
 TEST_CASE("repair: direction, keep, limits and bad input", "[repair]") {
