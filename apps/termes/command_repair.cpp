@@ -13,6 +13,7 @@
 #include "bfd/registry.hpp"
 #include "command.hpp"
 #include "front_end.hpp"
+#include "input_deadline.hpp"
 #include "termes/input_error.hpp"
 #include "termes/map_json.hpp"
 #include "termes/repair.hpp"
@@ -144,6 +145,11 @@ Command add_repair_command(CLI::App& parent) {
             check_output_path(options->output);
             check_output_path(options->map_path);
             options->input.quiet = options->quiet;
+            // The repair stops itself at the limit, except inside steps that do not look at the
+            // clock (reading, the faces of a large grid, freeing the solver): past the limit and
+            // a grace of 0.1 s the watchdog ends the command with 11, before anything is written.
+            InputDeadline deadline(started, options->time_limit > 0 ? options->time_limit + 0.1 : 0,
+                                   "repairing", options->quiet);
             const Structure structure = read_structure(options->structure_path, options->input);
             if (const std::string problem = structure_problem(structure); !problem.empty())
               throw InputError(options->structure_path, 1, 1, problem);
@@ -169,6 +175,7 @@ Command add_repair_command(CLI::App& parent) {
               };
             const RepairResult result =
                 repair_structure(structure, repair, *builtin_compilers().find("exact"));
+            deadline.disarm();
             if (show_progress) std::fprintf(stderr, "\r\033[K");
 
             if (result.status == RepairStatus::repaired) {
