@@ -49,6 +49,17 @@ TEST_CASE("termes repair: writes the repaired structure and its map, lists the c
                                dir + "/s.txt");
   CHECK(svg.status == 0);
   CHECK_THAT(svg.out, Catch::Contains("locations changed from"));
+  // The isometric view outlines the changed location (1,1) in orange, and only it.
+  const auto iso = run_program(termes_cli + " render " + dir + "/r.txt --format iso --changes-from " +
+                               dir + "/s.txt");
+  CHECK(iso.status == 0);
+  CHECK_THAT(iso.out, Catch::Contains("orange outline: locations changed from"));
+  const std::size_t changed_cell = iso.out.find("data-cell=\"1,1\"");
+  REQUIRE(changed_cell != std::string::npos);
+  const std::size_t orange = iso.out.find("stroke=\"#e67e22\"");
+  CHECK(orange > changed_cell);
+  CHECK(orange < iso.out.find("data-cell=", changed_cell + 1));
+  CHECK(iso.out.find("stroke=\"#e67e22\"", orange + 1) == std::string::npos);
   write_file(dir + "/other.txt", "1S 1E\n");
   CHECK(run_program(termes_cli + " render " + dir + "/r.txt --changes-from " + dir + "/other.txt")
             .status == 2);
