@@ -1,5 +1,6 @@
 // `termes repair STRUCTURE [--max-changes K] [--changes raise|lower|any] [--max-step N]
-//                 [--keep LOCATIONS] [--time-limit S] [--output REPAIRED.txt] [--map MAP.json]`:
+//                 [--allow-remove] [--keep LOCATIONS] [--time-limit S] [--output REPAIRED.txt]
+//                 [--map MAP.json]`:
 // exit 0 repaired (or buildable as it is), 10 no repair within K changes, 11 undecided, 2 bad
 // input.
 #include <cctype>
@@ -30,6 +31,7 @@ struct RepairCommandOptions {
   std::string changes = "any";
   unsigned max_step = 2;
   std::vector<std::string> keep;
+  bool allow_remove = false;
   double time_limit = 0;
   std::string output;
   std::string map_path;
@@ -125,6 +127,8 @@ Command add_repair_command(CLI::App& parent) {
                   "neighbour's height within one)")
       ->check(front_end::whole_number(1, 1000))
       ->capture_default_str();
+  app->add_flag("--allow-remove", options->allow_remove,
+                "a change may also remove a location (height 0); the start and the exits stay");
   app->add_option("--keep", options->keep,
                   "locations never to change, as ROW,COL or (ROW,COL), several separated by "
                   "blanks or ';'; may be repeated");
@@ -157,6 +161,7 @@ Command add_repair_command(CLI::App& parent) {
             if (options->bounded) repair.max_changes = options->max_changes;
             repair.direction = direction_from_name(options->changes);
             repair.max_step = options->max_step;
+            repair.allow_remove = options->allow_remove;
             for (const std::string& text : options->keep)
               for (const Index v : parse_kept_locations(text, structure)) repair.keep.push_back(v);
             if (options->time_limit > 0)

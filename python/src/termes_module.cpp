@@ -390,7 +390,7 @@ struct PyRepair {
 
 PyRepair repair(const Structure& structure, std::optional<std::size_t> max_changes,
                 const std::string& changes, unsigned max_step, const std::vector<CellTuple>& keep,
-                double time_limit) {
+                bool allow_remove, double time_limit) {
   require_well_formed(structure);
   if (time_limit < 0 || !std::isfinite(time_limit))
     throw std::invalid_argument("time_limit must be a non-negative number of seconds");
@@ -402,6 +402,7 @@ PyRepair repair(const Structure& structure, std::optional<std::size_t> max_chang
   else if (changes != "any")
     throw std::invalid_argument("changes must be 'raise', 'lower' or 'any', not '" + changes + "'");
   options.max_step = max_step;
+  options.allow_remove = allow_remove;
   for (const CellTuple& cell : keep) options.keep.push_back(index_of(structure, cell, "kept cell"));
   std::atomic<bool> cancel{false};
   options.limits.time_limit_seconds = time_limit;
@@ -732,9 +733,11 @@ PYBIND11_MODULE(_termes, m) {
       });
   m.def("repair", &repair, py::arg("structure"), py::arg("max_changes") = py::none(),
         py::arg("changes") = "any", py::arg("max_step") = RepairOptions{}.max_step,
-        py::arg("keep") = std::vector<CellTuple>{}, py::arg("time_limit") = 0.0,
+        py::arg("keep") = std::vector<CellTuple>{}, py::arg("allow_remove") = false,
+        py::arg("time_limit") = 0.0,
         "The buildable structure with the fewest changed locations (docs/guide.md, 'termes "
-        "repair'); every repaired structure is checked by exact and the validator.");
+        "repair'); with allow_remove a change may also remove a location (new height 0). Every "
+        "repaired structure is checked by exact and the validator.");
 
   py::class_<PyValidation>(m, "Validation", "The validator's report; unpacks as (valid, lines).")
       .def_readonly("valid", &PyValidation::valid)

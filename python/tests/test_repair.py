@@ -38,6 +38,16 @@ def test_keep_and_direction():
     assert all(new > old for _, old, new in raised.changes)
 
 
+def test_allow_remove():
+    s = termes.Structure.from_text(TOWER)
+    raised = termes.repair(s, changes="raise")
+    assert len(raised.changes) == 2
+    removed = termes.repair(s, changes="raise", allow_remove=True)
+    check_repaired(s, removed)
+    assert removed.changes == [((1, 1), 3, 0)]
+    assert removed.structure.heights[1, 1] == 0
+
+
 def test_none_within_limit():
     s = termes.Structure.from_text(TOWER)
     result = termes.repair(s, max_changes=1, keep=[(1, 1)])

@@ -96,6 +96,37 @@ Index MapSatEncoding::location_of_selector(int variable) const {
   return static_cast<Index>(variable - first_selector_);
 }
 
+void MapSatEncoding::guard_by_presence(std::vector<Literal> absent, int& next_variable) {
+  if (!location_graph_faces_.faces)
+    throw std::logic_error("MapSatEncoding::guard_by_presence: the clauses were written already");
+  if (options_.traversable_ways || options_.traversable_faces || options_.block_cycles)
+    throw std::invalid_argument(
+        "absent locations need the caller to state the traversable ways (traversable_ways off), "
+        "and no traversable faces or block cycles");
+  if (absent.size() != structure_.cell_count())
+    throw std::invalid_argument("guard_by_presence: one absence literal per cell is needed");
+  for (const Index v : structure_.exits())
+    if (absent[v] != 0) throw std::invalid_argument("guard_by_presence: an exit cannot be absent");
+  if (absent[structure_.start()] != 0)
+    throw std::invalid_argument("guard_by_presence: the start cannot be absent");
+  absent_ = std::move(absent);
+  const LocationGraphFaces& faces = *location_graph_faces_.faces;
+  face_present_.assign(faces.count(), 0);
+  for (LocationGraphFaces::Id f = 0; f < faces.count(); ++f)
+    for (const Dart d : faces.walk(f))
+      if (absent_[faces.tail(d)] != 0) {
+        face_present_[f] = next_variable++;
+        break;
+      }
+}
+
+void MapSatEncoding::guard_by_absence_of(std::initializer_list<Index> locations) const {
+  guard_.clear();
+  if (absent_.empty()) return;
+  for (const Index v : locations)
+    if (v != no_index && absent_[v] != 0) guard_.push_back(absent_[v]);
+}
+
 namespace {
 // Every 4096 steps of writing, whether to stop (the clock is read only then).
 bool stop_now(StopCondition* stop, std::size_t step) {
@@ -147,6 +178,7 @@ bool MapSatEncoding::write_faces(ClauseSink& sink, FaceSystem& system, StopCondi
       write_face(sink, *system.faces, f,
                  system.auxiliary_start.empty() ? 0 : system.auxiliary_start[f], agrees, clause);
   }
+  guard_.clear();
   system.faces.reset();
   std::vector<int>().swap(system.auxiliary_start);
   std::vector<std::uint8_t>().swap(system.skip);
@@ -155,6 +187,7 @@ bool MapSatEncoding::write_faces(ClauseSink& sink, FaceSystem& system, StopCondi
 
 // The local conditions at v (docs/compilers.md, "sat": the clauses at a location).
 void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
+  guard_.clear();
   const Literal guard = -selector(v);  // 0: unguarded
   std::array<Literal, 5> clause{};
   std::size_t size = 0;
@@ -171,10 +204,12 @@ void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
   if (start || exit) {  // Property 5: every edge out of the start, into an exit
     for (const Index u : neighbour)
       if (u != no_index) {
+        guard_by_absence_of({u});
         begin();
         clause[size++] = start ? points(v, u) : points(u, v);
         finish();
       }
+    guard_.clear();
   }
   if (!start) {
     // Property 2: not both west and east, nor both north and south, point into v.
@@ -182,11 +217,13 @@ void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
                               std::pair{Direction::north, Direction::south}}) {
       const Index x = neighbour[static_cast<unsigned>(a)], y = neighbour[static_cast<unsigned>(b)];
       if (x == no_index || y == no_index) continue;
+      guard_by_absence_of({x, y, v});
       begin();
       clause[size++] = -points(x, v);
       clause[size++] = -points(y, v);
       finish();
     }
+    guard_.clear();
     // A traversable incoming edge; already true (and left out) at an exit with a traversable
     // neighbour, or beside the start traversably, unless the roles are guarded by selectors.
     const bool satisfied_by_roles =
@@ -231,6 +268,18 @@ void MapSatEncoding::write_face(ClauseSink& sink, const LocationGraphFaces& face
                                 LocationGraphFaces::Id f, int first_auxiliary,
                                 std::vector<Literal>& agrees, std::vector<Literal>& clause) const {
   const std::span<const Dart> walk = faces.walk(f);
+  // Only G's faces are guarded (traversable faces and selectors do not combine with absence).
+  guard_.clear();
+  if (!face_present_.empty() && &faces == &*location_graph_faces_.faces && face_present_[f] != 0) {
+    // "All its locations present" implies the literal: a clause over the absence literals.
+    clause.assign({face_present_[f]});
+    for (const Dart d : walk)
+      if (const Literal a = absent_[faces.tail(d)]; a != 0) clause.push_back(a);
+    std::sort(clause.begin(), clause.end());
+    clause.erase(std::unique(clause.begin(), clause.end()), clause.end());
+    emit(sink, clause);
+    guard_.push_back(-face_present_[f]);
+  }
   agrees.resize(walk.size());
   for (std::size_t i = 0; i < walk.size(); ++i) agrees[i] = dart_agrees(walk[i]);
   if (options_.face_cycles) {

@@ -65,6 +65,23 @@ TEST_CASE("termes repair: writes the repaired structure and its map, lists the c
             .status == 2);
 }
 
+TEST_CASE("termes repair --allow-remove: a removal is one change, listed as -> 0", "[cli]") {
+  const std::string dir = temporary_directory();
+  write_file(dir + "/s.txt", tower);
+  const auto raised = run_program(termes_cli + " repair " + dir + "/s.txt --changes raise");
+  CHECK(raised.status == 0);
+  CHECK_THAT(raised.err, Catch::Contains("2 changes"));
+  const auto run = run_program(termes_cli + " repair " + dir + "/s.txt --changes raise --allow-remove" +
+                               " --output " + dir + "/r.txt --map " + dir + "/r.json");
+  CHECK(run.status == 0);
+  CHECK_THAT(run.err, Catch::Contains("1 change"));
+  CHECK_THAT(run.err, Catch::Contains("(1,1): 3 -> 0"));
+  const termes::Structure repaired = termes::read_structure_file(dir + "/r.txt");
+  CHECK_FALSE(repaired.is_location(repaired.index(1, 1)));
+  const termes::MapFile map = termes::read_map_file(dir + "/r.json");
+  CHECK(termes::validate_map(repaired, map.map).valid());
+}
+
 TEST_CASE("termes repair: buildable input, none within K, and --help", "[cli]") {
   const std::string dir = temporary_directory();
   write_file(dir + "/flat.txt", "1S 1 1\n1 1 1\n1 1 1E\n");

@@ -168,3 +168,58 @@ TEST_CASE("a cycle cut refuses exactly the orientations containing that cycle", 
   for (std::size_t i = 0; i < ring.size(); ++i)
     CHECK(cut[i] == -encoding.points(ring[i], ring[(i + 1) % ring.size()]));
 }
+
+TEST_CASE("face encoding: clauses guarded by the presence of the locations they concern",
+          "[sat][encoding]") {
+  // A flat 5 x 5 square whose centre may be absent (termes repair --allow-remove): its absence
+  // literal switches off Property 2 beside it and the clauses of the four unit squares around
+  // it, and nothing else.
+  const Structure s = parse_structure("1S 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1E\n",
+                                      "test");
+  MapSatEncodingOptions options;
+  options.traversable_ways = false;
+  MapSatEncoding encoding(s, options);
+  const Index centre = s.index(2, 2);
+  int next = encoding.variable_count() + 1;
+  const Literal absent = next++;
+  std::vector<Literal> absence(s.cell_count(), 0);
+  absence[centre] = absent;
+  encoding.guard_by_presence(absence, next);
+  SatSolver solver(nullptr);
+  solver.reserve(next - 1);
+  encoding.write(solver);
+  const auto solve = [&](std::vector<Literal> assumptions) {
+    return solver.solve(assumptions) == SatSolver::Outcome::satisfiable;
+  };
+  // The unit square north-west of the centre as a directed cycle.
+  const Index a = s.index(1, 1), b = s.index(1, 2), c = centre, d = s.index(2, 1);
+  const std::vector<Literal> square{encoding.points(a, b), encoding.points(b, c),
+                                    encoding.points(c, d), encoding.points(d, a)};
+  std::vector<Literal> present_cycle = square, absent_cycle = square;
+  present_cycle.push_back(-absent);
+  absent_cycle.push_back(absent);
+  CHECK_FALSE(solve(present_cycle));
+  CHECK(solve(absent_cycle));
+  // Property 2 at the centre's west neighbour: from the west and from the centre.
+  const Index west = s.index(2, 0);
+  const std::vector<Literal> opposite{encoding.points(west, d), encoding.points(centre, d)};
+  std::vector<Literal> present_inputs = opposite, absent_inputs = opposite;
+  present_inputs.push_back(-absent);
+  absent_inputs.push_back(absent);
+  CHECK_FALSE(solve(present_inputs));
+  CHECK(solve(absent_inputs));
+  // A square that does not touch the centre stays a face either way.
+  const Index e = s.index(0, 0), f = s.index(0, 1), g = s.index(1, 1), h = s.index(1, 0);
+  std::vector<Literal> far{encoding.points(e, f), encoding.points(f, g), encoding.points(g, h),
+                           encoding.points(h, e), absent};
+  CHECK_FALSE(solve(far));
+  // The start and the exits cannot be absent, and the encoding's own traversable ways (which
+  // would count edges to absent neighbours) do not combine with absence.
+  std::vector<Literal> start_absent(s.cell_count(), 0);
+  start_absent[s.start()] = absent;
+  MapSatEncoding second(s, options);
+  int more = second.variable_count() + 2;
+  CHECK_THROWS_AS(second.guard_by_presence(start_absent, more), std::invalid_argument);
+  MapSatEncoding third(s);
+  CHECK_THROWS_AS(third.guard_by_presence(absence, more), std::invalid_argument);
+}

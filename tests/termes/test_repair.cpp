@@ -43,6 +43,10 @@ void check_repaired(const Structure& original, const RepairResult& result,
     CHECK_FALSE(keep[change.location]);
     const auto candidates = candidate_heights(original, change.location, options, keep);
     CHECK(std::find(candidates.begin(), candidates.end(), change.to) != candidates.end());
+    if (change.to == 0) {  // a removal, whatever the direction
+      CHECK(options.allow_remove);
+      continue;
+    }
     if (options.direction == HeightChangeDirection::raise) CHECK(change.to > change.from);
     if (options.direction == HeightChangeDirection::lower) CHECK(change.to < change.from);
   }
@@ -218,6 +222,55 @@ TEST_CASE("repair: two changes, cross-checked by brute force", "[repair]") {
     ++checked;
   }
   CHECK(checked == 6);
+}
+
+TEST_CASE("repair --allow-remove: removing a location is one change", "[repair]") {
+  // The centre tower two bricks above level ground, with only raising allowed: two neighbours
+  // must be raised to give it a way in and a way out, or the centre is removed, and the ring
+  // around the new hole is buildable.
+  const Structure tower = parse_structure("1S 1 1\n1 3 1\n1 1 1E\n", "test");
+  RepairOptions options;
+  options.direction = HeightChangeDirection::raise;
+  const RepairResult raised = repair_structure(tower, options, exact());
+  check_repaired(tower, raised, options);
+  CHECK(raised.changes.size() == 2);
+  options.allow_remove = true;
+  const RepairResult removed = repair_structure(tower, options, exact());
+  check_repaired(tower, removed, options);
+  REQUIRE(removed.changes.size() == 1);
+  CHECK(removed.changes.front() == HeightChange{tower.index(1, 1), 3, 0});
+  CHECK_FALSE(removed.structure->is_location(tower.index(1, 1)));
+}
+
+TEST_CASE("repair --allow-remove: fewest changes agree with brute force, removals included",
+          "[repair]") {
+  // Brute force over every structure within K changes, where a change is a candidate height
+  // or the removal of the location; both searches.
+  Random random(23);
+  int checked = 0, with_removal = 0;
+  for (int trial = 0; trial < 600 && checked < 24; ++trial) {
+    const Structure s = random_corner_structure(random, 3, 3, trial % 2 ? 6 : 0);
+    if (!structure_problem(s).empty() || buildable(s)) continue;
+    RepairOptions options;
+    options.allow_remove = true;
+    options.max_changes = 2;
+    options.max_step = 1;
+    options.direction = trial % 3 == 0 ? HeightChangeDirection::raise : HeightChangeDirection::any;
+    options.search = trial % 2 ? RepairSearch::linear : RepairSearch::core_guided;
+    INFO(format_structure(s) << "direction " << to_string(options.direction));
+    const RepairResult r = repair_structure(s, options, exact());
+    REQUIRE(r.status != RepairStatus::undecided);
+    if (r.status == RepairStatus::repaired) {
+      check_repaired(s, r, options);
+      for (const HeightChange& change : r.changes) with_removal += change.to == 0;
+      if (r.changes.size() > 1) CHECK_FALSE(some_repair_within(s, r.changes.size() - 1, options));
+    } else {
+      CHECK_FALSE(some_repair_within(s, 2, options));
+    }
+    ++checked;
+  }
+  CHECK(checked == 24);
+  CHECK(with_removal > 0);  // removals were chosen, not only height changes
 }
 
 TEST_CASE("repair: rafts, random-unbuildable, and buildable ones with a broken location", "[repair]") {

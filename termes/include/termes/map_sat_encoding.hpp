@@ -88,6 +88,17 @@ class MapSatEncoding {
   int variable_count() const { return variable_count_; }
   std::uint64_t clause_count() const { return clause_count_; }
 
+  // For a caller whose structure may lose locations (termes repair --allow-remove): absent[v]
+  // is a literal true where v is not a location after all (0: v always is one). Every clause
+  // then holds only where the locations it concerns are present: Property 2 and the roles are
+  // guarded by the absence of the locations they name, the clauses of each face by a new
+  // literal implied by "all its locations present", numbered from next_variable on (a face of
+  // G whose locations are all present is a face of the smaller graph, so its cycle clauses and
+  // switch bounds still hold). The faces merged around a removed location have no clauses:
+  // the caller must cut their cycles lazily. Call before write(); not with traversable_ways,
+  // which would count edges to absent neighbours.
+  void guard_by_presence(std::vector<Literal> absent, int& next_variable);
+
   // The literal "the edge between neighbours a and b points from a to b".
   Literal points(Index from, Index to) const;
   // The selector of a location (0 without location_selectors, or for a cell without location).
@@ -136,10 +147,19 @@ class MapSatEncoding {
   // first_auxiliary.
   void write_at_most_switches(ClauseSink& sink, std::span<const Literal> agrees, unsigned k,
                               bool falling, int first_auxiliary) const;
+  // With a guard (guard_by_presence), the clause is written with the guard's literals added.
   void emit(ClauseSink& sink, std::span<const Literal> clause) const {
     ++clause_count_;
-    sink.add_clause(clause);
+    if (guard_.empty()) {
+      sink.add_clause(clause);
+      return;
+    }
+    guarded_.assign(clause.begin(), clause.end());
+    guarded_.insert(guarded_.end(), guard_.begin(), guard_.end());
+    sink.add_clause(guarded_);
   }
+  // The absence literals of these locations (0 for those always present), as the guard.
+  void guard_by_absence_of(std::initializer_list<Index> locations) const;
   Literal dart_agrees(Dart d) const {
     const auto variable = static_cast<Literal>(edge_of(d)) + 1;
     return (d & 1u) ? -variable : variable;
@@ -155,6 +175,12 @@ class MapSatEncoding {
   int variable_count_ = 0;
   int first_selector_ = 0;
   mutable std::uint64_t clause_count_ = 0;  // counted by the const helpers of write()
+  // guard_by_presence: per cell its absence literal (empty: every location stays); per face of
+  // G the literal "all its locations present" (0: none of them can be absent).
+  std::vector<Literal> absent_;
+  std::vector<Literal> face_present_;
+  mutable std::vector<Literal> guard_;    // added to every clause emitted now
+  mutable std::vector<Literal> guarded_;  // scratch: a clause with its guard
 };
 
 }  // namespace termes

@@ -55,6 +55,10 @@ struct RepairOptions {
   unsigned max_step = 2;
   // Locations that keep their target height (besides the start and the exits, which always do).
   std::vector<Index> keep;
+  // A change may also remove a location (height 0): every changeable location gets 0 as one
+  // more candidate. The faces merged around removed locations are then kept acyclic by lazy
+  // cycle cuts (docs/compilers.md, "repair").
+  bool allow_remove = false;
   RepairSearch search = RepairSearch::core_guided;
   // The implied face switch bounds of the encoding (on by default; a switch for measuring).
   bool face_switches = true;
@@ -90,7 +94,7 @@ struct RepairResult {
 };
 
 // The candidate heights of location v, its target first (only the target for the start, an
-// exit and a kept location). `keep` is RepairOptions::keep as a per-cell mark (may be empty).
+// exit and a kept location), and 0 last if it may be removed. `keep` is RepairOptions::keep as a per-cell mark (may be empty).
 std::vector<Height> candidate_heights(const Structure& structure, Index v,
                                       const RepairOptions& options,
                                       const std::vector<std::uint8_t>& keep);
