@@ -1,10 +1,11 @@
 # The generic CSP engine: a static library that knows nothing of TERMES.
 add_library(termes_csp STATIC
   src/binary_network.cpp
+  src/branchers.cpp
   src/domain_store.cpp
   src/domain_view.cpp
+  src/kernel.cpp
   src/model.cpp
-  src/propagation.cpp
   src/search.cpp
   src/solver.cpp
   src/variable_orderings.cpp)

@@ -2,7 +2,7 @@
 
 #include <bit>
 
-#include "engine.hpp"
+#include "kernel.hpp"
 
 namespace csp {
 
@@ -45,23 +45,27 @@ std::vector<Value> DomainView::values(Variable x) const {
 }
 
 bool Pruner::remove(Variable x, Value v) {
-  engine_.check_variable(x, "remove");
-  return engine_.remove_value(x.index, v);
+  kernel_.check_variable(x, "remove");
+  return kernel_.remove_value(x.index, v);
 }
 
 bool Pruner::assign(Variable x, Value v) {
-  engine_.check_variable(x, "assign");
-  return engine_.assign_value(x.index, v);
+  kernel_.check_variable(x, "assign");
+  return kernel_.assign_value(x.index, v);
 }
 
 bool Pruner::remove_below(Variable x, Value lowest_kept) {
-  engine_.check_variable(x, "remove_below");
-  return engine_.remove_values_below(x.index, lowest_kept);
+  kernel_.check_variable(x, "remove_below");
+  return kernel_.remove_values_below(x.index, lowest_kept);
 }
 
 bool Pruner::remove_above(Variable x, Value highest_kept) {
-  engine_.check_variable(x, "remove_above");
-  return engine_.remove_values_above(x.index, highest_kept);
+  kernel_.check_variable(x, "remove_above");
+  return kernel_.remove_values_above(x.index, highest_kept);
 }
+
+std::optional<Variable> Pruner::next_fixed() { return kernel_.next_fixed(propagator_); }
+
+void Pruner::save_for_undo(std::uint64_t token) { kernel_.save_for_undo(propagator_, token); }
 
 }  // namespace csp

@@ -1,6 +1,8 @@
 #include "csp/model.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -145,22 +147,21 @@ void Model::add_forbidden_pairs(Variable x, Variable y, std::vector<std::pair<Va
   add_table(x, y, std::move(pairs), BinaryConstraint::Form::forbidden_pairs, std::move(name));
 }
 
-PartialConstraint& Model::add_partial(std::unique_ptr<PartialConstraint> constraint) {
-  if (!constraint) {
-    throw std::invalid_argument("Model::add_partial: null constraint");
+// A partial constraint's undo token: the variable's index in the high half, the value in the low.
+PropagationStatus PartialConstraint::propagate(Pruner& pruner) {
+  while (const std::optional<Variable> x = pruner.next_fixed()) {
+    const Value v = pruner.domains().value(*x);
+    if (!on_assign(pruner.domains(), *x, v)) {
+      return PropagationStatus::failed;
+    }
+    pruner.save_for_undo(std::uint64_t{x->index} << 32 | static_cast<std::uint32_t>(v));
   }
-  count_scope(constraint->scope(), "Model::add_partial: " +
-                                       describe(constraint->name(), "partial constraint"));
-  partial_.push_back(std::move(constraint));
-  return *partial_.back();
+  return PropagationStatus::fixpoint;
 }
 
-void Model::add_global(std::string name, GlobalCheck is_satisfied) {
-  if (!is_satisfied) {
-    throw std::invalid_argument("Model::add_global: " + describe(name, "global constraint") +
-                                " has an empty check");
-  }
-  global_.push_back({std::move(name), std::move(is_satisfied)});
+void PartialConstraint::undo(const DomainView& domains, std::uint64_t token) {
+  on_unassign(domains, Variable{static_cast<std::uint32_t>(token >> 32)},
+              static_cast<Value>(static_cast<std::uint32_t>(token)));
 }
 
 Propagator& Model::add_propagator(std::unique_ptr<Propagator> propagator) {
@@ -171,6 +172,43 @@ Propagator& Model::add_propagator(std::unique_ptr<Propagator> propagator) {
               "Model::add_propagator: " + describe(propagator->name(), "propagator"));
   propagators_.push_back(std::move(propagator));
   return *propagators_.back();
+}
+
+PartialConstraint& Model::add_partial(std::unique_ptr<PartialConstraint> constraint) {
+  if (!constraint) {
+    throw std::invalid_argument("Model::add_partial: null constraint");
+  }
+  PartialConstraint& added = *constraint;
+  add_propagator(std::move(constraint));
+  return added;
+}
+
+namespace {
+
+// A global check as a propagator: run once on each complete assignment.
+class GlobalCheckPropagator final : public Propagator {
+ public:
+  GlobalCheckPropagator(std::string name, GlobalCheck is_satisfied)
+      : Propagator(std::move(name), {}, PropagatorWake::on_complete),
+        is_satisfied_(std::move(is_satisfied)) {}
+
+  PropagationStatus propagate(Pruner& pruner) override {
+    return is_satisfied_(pruner.domains()) ? PropagationStatus::fixpoint
+                                           : PropagationStatus::failed;
+  }
+
+ private:
+  GlobalCheck is_satisfied_;
+};
+
+}  // namespace
+
+void Model::add_global(std::string name, GlobalCheck is_satisfied) {
+  if (!is_satisfied) {
+    throw std::invalid_argument("Model::add_global: " + describe(name, "global constraint") +
+                                " has an empty check");
+  }
+  add_propagator(std::make_unique<GlobalCheckPropagator>(std::move(name), std::move(is_satisfied)));
 }
 
 }  // namespace csp

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
-#include "engine.hpp"
+#include "brancher.hpp"
+#include "kernel.hpp"
+#include "search.hpp"
+#include "variable_orderings.hpp"
 
 namespace csp {
 
@@ -68,11 +72,51 @@ std::string_view to_string(ValueOrder order) {
   return "unknown";
 }
 
+namespace {
+
+// One solve on a built kernel: the variable ordering, the brancher and the search engine of
+// `options`, then the trail undone (so that propagators end in their initial state).
+SolveResult solve_on(detail::Kernel& kernel, const Model& model, const SolveOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  std::unique_ptr<VariableOrdering> builtin_ordering;
+  VariableOrdering* ordering = options.custom_variable_ordering;
+  if (options.variable_order == VariableOrder::custom) {
+    if (ordering == nullptr) {
+      throw std::invalid_argument("csp::Solver::solve: variable_order is custom but "
+                                  "custom_variable_ordering is null");
+    }
+  } else {
+    builtin_ordering = detail::make_builtin_ordering(options.variable_order, model);
+    ordering = builtin_ordering.get();
+  }
+  const std::unique_ptr<detail::Brancher> brancher =
+      detail::make_brancher(kernel, *ordering, options);
+  if (!(options.limits.seconds >= 0.0)) {
+    throw std::invalid_argument("csp::Solver::solve: the time limit must be >= 0 seconds");
+  }
+  kernel.reset(*ordering);
+  SolveResult result;
+  try {
+    ordering->start(kernel.domains());
+    detail::SearchEngine(kernel, *brancher, options, start_time).run(result);
+  } catch (...) {
+    kernel.undo_to(0);
+    throw;
+  }
+  kernel.undo_to(0);
+  result.statistics = kernel.statistics();
+  result.statistics.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return result;
+}
+
+}  // namespace
+
 Solver::Solver(Model& model) : model_(model) {}
 Solver::~Solver() = default;
 
 SolveResult Solver::solve(const SolveOptions& options) {
-  if (!engine_) {
+  if (!kernel_) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
@@ -83,7 +127,7 @@ SolveResult Solver::solve(const SolveOptions& options) {
         throw detail::BuildInterrupted{SearchStatus::time_limit};
     };
     try {
-      engine_ = std::make_unique<detail::Engine>(model_, check);
+      kernel_ = std::make_unique<detail::Kernel>(model_, check);
     } catch (const detail::BuildInterrupted& stopped) {
       SolveResult result;
       result.status = stopped.status;
@@ -94,11 +138,11 @@ SolveResult Solver::solve(const SolveOptions& options) {
     const double build_seconds = elapsed();
     SolveOptions remaining = options;
     remaining.limits.seconds = std::max(0.0, options.limits.seconds - build_seconds);
-    SolveResult result = engine_->solve(remaining);
+    SolveResult result = solve_on(*kernel_, model_, remaining);
     result.statistics.seconds += build_seconds;
     return result;
   }
-  return engine_->solve(options);
+  return solve_on(*kernel_, model_, options);
 }
 
 SolveResult find_first(Model& model, SolveOptions options) {

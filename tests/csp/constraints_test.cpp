@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <optional>
 #include <stdexcept>
 
 #include "example_models.hpp"
@@ -58,7 +59,8 @@ class DiagonalPropagator final : public csp::Propagator {
   DiagonalPropagator(const std::vector<csp::Variable>& rows, csp::PropagatorWake wake)
       : Propagator("diagonals", rows, wake) {}
 
-  bool propagate(csp::Pruner& pruner) override {
+  // Not idempotent (a queen it fixes is not seen in the same run), so not_fixpoint.
+  csp::PropagationStatus propagate(csp::Pruner& pruner) override {
     const auto rows = scope();
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (!pruner.domains().is_fixed(rows[i])) {
@@ -69,11 +71,11 @@ class DiagonalPropagator final : public csp::Propagator {
         const auto distance = static_cast<csp::Value>(j > i ? j - i : i - j);
         if (j != i && !(pruner.remove(rows[j], column + distance) &&
                         pruner.remove(rows[j], column - distance))) {
-          return false;
+          return csp::PropagationStatus::failed;
         }
       }
     }
-    return true;
+    return csp::PropagationStatus::not_fixpoint;
   }
 };
 
@@ -258,4 +260,66 @@ TEST_CASE("declaration errors are reported with the name of what is wrong", "[cs
   csp::SolveOptions custom_values;
   custom_values.value_order = csp::ValueOrder::custom;
   CHECK_THROWS_WITH(csp::find_first(model, custom_values), Catch::Contains("custom_value_ordering"));
+}
+
+namespace {
+
+// Removes 0 from its first variable at its first run (waking itself: it watches every change)
+// and records what next_fixed() hands out; reports the status it was built with.
+class SelfWakingPropagator final : public csp::Propagator {
+ public:
+  SelfWakingPropagator(std::vector<csp::Variable> scope, csp::PropagationStatus status)
+      : Propagator("self-waking", std::move(scope), csp::PropagatorWake::on_domain_change),
+        status_(status) {}
+
+  csp::PropagationStatus propagate(csp::Pruner& pruner) override {
+    ++runs;
+    if (!pruner.remove(scope()[0], 0)) {
+      return csp::PropagationStatus::failed;
+    }
+    while (const std::optional<csp::Variable> x = pruner.next_fixed()) {
+      fixed.push_back(x->index);
+    }
+    return status_;
+  }
+
+  int runs = 0;
+  std::vector<std::uint32_t> fixed;
+
+ private:
+  csp::PropagationStatus status_;
+};
+
+}  // namespace
+
+TEST_CASE("a propagator at its fixpoint is not woken by its own removals", "[csp][propagator]") {
+  for (const csp::PropagationStatus status :
+       {csp::PropagationStatus::fixpoint, csp::PropagationStatus::not_fixpoint}) {
+    csp::Model model;
+    const csp::Variable x = model.add_variable("x", 0, 2);
+    const csp::Variable y = model.add_variable("y", 0, 2);
+    auto& propagator = static_cast<SelfWakingPropagator&>(model.add_propagator(
+        std::make_unique<SelfWakingPropagator>(std::vector{x, y}, status)));
+    csp::SolveOptions root_only;
+    root_only.limits.nodes = 1;
+    const csp::SolveResult result = csp::Solver(model).solve(root_only);
+    CHECK(result.status == csp::SearchStatus::node_limit);
+    // not_fixpoint: woken again by its removal of x = 0, a second run that removes nothing.
+    CHECK(propagator.runs == (status == csp::PropagationStatus::fixpoint ? 1 : 2));
+    CHECK(result.statistics.propagator_runs == static_cast<std::uint64_t>(propagator.runs));
+  }
+}
+
+TEST_CASE("next_fixed hands out the variables fixed before and during the run, in order",
+          "[csp][propagator]") {
+  // b = 1 at the root; the propagator's removal of a = 0 fixes a = 1 during its own run.
+  csp::Model model;
+  const csp::Variable a = model.add_variable("a", 0, 1);
+  const csp::Variable b = model.add_variable("b", 1, 1);
+  auto& propagator = static_cast<SelfWakingPropagator&>(model.add_propagator(
+      std::make_unique<SelfWakingPropagator>(std::vector{a, b}, csp::PropagationStatus::fixpoint)));
+  const csp::SolveResult result = csp::find_all(model);
+  CHECK(result.solutions == std::vector<csp::Solution>{{1, 1}});
+  CHECK(propagator.runs == 1);
+  CHECK(propagator.fixed == std::vector<std::uint32_t>{1, 0});
 }

@@ -101,22 +101,23 @@ class SumAtMost final : public csp::Propagator {
   SumAtMost(std::vector<csp::Variable> scope, std::int64_t bound, csp::PropagatorWake wake)
       : Propagator("sum-at-most", std::move(scope), wake), bound_(bound) {}
 
-  bool propagate(csp::Pruner& pruner) override {
+  // Idempotent: lowering maxima leaves the minima, hence the bounds, unchanged.
+  csp::PropagationStatus propagate(csp::Pruner& pruner) override {
     std::int64_t minima = 0;
     for (const csp::Variable x : scope()) {
       minima += pruner.domains().min(x);
     }
     if (minima > bound_) {
-      return false;
+      return csp::PropagationStatus::failed;
     }
     for (const csp::Variable x : scope()) {
       const std::int64_t highest = bound_ - (minima - pruner.domains().min(x));
       if (highest < pruner.domains().max(x) &&
           !pruner.remove_above(x, static_cast<csp::Value>(highest))) {
-        return false;
+        return csp::PropagationStatus::failed;
       }
     }
-    return true;
+    return csp::PropagationStatus::fixpoint;
   }
 
  private:

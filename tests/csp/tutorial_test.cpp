@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "csp/csp.hpp"
@@ -43,34 +44,38 @@ class RoomCapacity final : public csp::PartialConstraint {
 };
 
 // Step 6 (optional): the same rule as a propagator, which prunes instead of only rejecting:
-// once a slot is full, it is removed from the exams not yet placed.
+// once a slot is full, it is removed from the exams not yet placed. It is incremental: it counts
+// only the exams placed since its last run (Pruner::next_fixed), saves each count on the trail
+// (Pruner::save_for_undo) and takes it back in undo(). Exams its own removals place are handed
+// out in the same run, so it ends at its fixpoint and says so.
 class RoomCapacityPropagator final : public csp::Propagator {
  public:
   explicit RoomCapacityPropagator(std::vector<csp::Variable> exam_slots)
       : Propagator("room capacity (pruning)", std::move(exam_slots),
                    csp::PropagatorWake::on_fix) {}
 
-  bool propagate(csp::Pruner& pruner) override {
-    std::array<int, slot_count> placed{};
-    for (const csp::Variable exam : scope()) {
-      if (pruner.domains().is_fixed(exam)) {
-        ++placed[pruner.domains().value(exam)];
+  csp::PropagationStatus propagate(csp::Pruner& pruner) override {
+    while (const std::optional<csp::Variable> exam = pruner.next_fixed()) {
+      const csp::Value slot = pruner.domains().value(*exam);
+      if (exams_in_slot_[slot] == rooms_per_slot) {
+        return csp::PropagationStatus::failed;  // a third exam: nothing changed yet
       }
-    }
-    for (csp::Value slot = 0; slot < slot_count; ++slot) {
-      if (placed[slot] > rooms_per_slot) {
-        return false;
-      }
-      if (placed[slot] == rooms_per_slot) {
-        for (const csp::Variable exam : scope()) {
-          if (!pruner.domains().is_fixed(exam) && !pruner.remove(exam, slot)) {
-            return false;
+      ++exams_in_slot_[slot];
+      pruner.save_for_undo(static_cast<std::uint64_t>(slot));
+      if (exams_in_slot_[slot] == rooms_per_slot) {
+        for (const csp::Variable other : scope()) {
+          if (!pruner.domains().is_fixed(other) && !pruner.remove(other, slot)) {
+            return csp::PropagationStatus::failed;
           }
         }
       }
     }
-    return true;
+    return csp::PropagationStatus::fixpoint;
   }
+  void undo(const csp::DomainView&, std::uint64_t slot) override { --exams_in_slot_[slot]; }
+
+ private:
+  std::array<int, slot_count> exams_in_slot_{};
 };
 
 // Steps 2 to 5: the model.

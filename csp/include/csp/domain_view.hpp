@@ -1,5 +1,5 @@
 #pragma once
-// Read access to the current domains, and the pruning interface given to custom propagators.
+// Read access to the current domains, and the interface a propagator works through (csp::Pruner).
 //
 // Representation: the domain of a variable whose values lie in [base, base + span) is a bitset
 // of ceil(span / 64) machine words, bit i standing for the value base + i. A domain of at most 64
@@ -9,6 +9,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -17,7 +18,7 @@
 namespace csp {
 
 namespace detail {
-class Engine;
+class Kernel;
 }
 
 /// Read-only view of the domains of all variables of a model during a solve.
@@ -54,7 +55,7 @@ class DomainView {
   std::vector<Value> values(Variable x) const;
 
  private:
-  friend class detail::Engine;
+  friend class detail::Kernel;
   DomainView(std::span<const std::uint64_t> words, std::span<const std::uint32_t> word_begin,
              std::span<const std::uint32_t> sizes, std::span<const Value> base)
       : words_(words), word_begin_(word_begin), sizes_(sizes), base_(base) {}
@@ -65,10 +66,11 @@ class DomainView {
   std::span<const Value> base_;                // value of bit 0 of each domain
 };
 
-/// Handed to csp::Propagator::propagate: read the domains and remove values.
-/// Every removal goes through the engine's trail, so it is undone when the search backtracks,
-/// and wakes the constraints watching the variable. Each function returns false when the domain
-/// became empty (the propagator should then return false at once).
+/// Handed to csp::Propagator::propagate: read the domains, remove values, take the newly fixed
+/// variables and save undo tokens. Every removal goes through the kernel's trail, so it is undone
+/// when the search backtracks, and wakes the propagators watching the variable (the running one
+/// only if it reports PropagationStatus::not_fixpoint). Each removal returns false when the
+/// domain became empty (the propagator should then return PropagationStatus::failed at once).
 class Pruner {
  public:
   const DomainView& domains() const noexcept { return domains_; }
@@ -81,12 +83,21 @@ class Pruner {
   bool remove_below(Variable x, Value lowest_kept);
   bool remove_above(Variable x, Value highest_kept);
 
- private:
-  friend class detail::Engine;
-  Pruner(detail::Engine& engine, const DomainView& domains) : engine_(engine), domains_(domains) {}
+  /// The next variable of the scope fixed since the previous run, in fixing order (this run's
+  /// own fixings included, as they happen); nullopt when there is none left.
+  std::optional<Variable> next_fixed();
+  /// Records `token` on the trail: Propagator::undo(domains, token) is called when the search
+  /// backtracks above this point.
+  void save_for_undo(std::uint64_t token);
 
-  detail::Engine& engine_;
+ private:
+  friend class detail::Kernel;
+  Pruner(detail::Kernel& kernel, const DomainView& domains, std::uint32_t propagator)
+      : kernel_(kernel), domains_(domains), propagator_(propagator) {}
+
+  detail::Kernel& kernel_;
   const DomainView& domains_;
+  std::uint32_t propagator_;  // index of the running propagator in the kernel
 };
 
 }  // namespace csp

@@ -43,12 +43,13 @@ class Model {
                          std::string name = {});
   void add_forbidden_pairs(Variable x, Variable y, std::vector<std::pair<Value, Value>> pairs,
                            std::string name = {});
-  /// Partial constraint; the model owns it. Returns it so the caller can inspect it later.
-  PartialConstraint& add_partial(std::unique_ptr<PartialConstraint> constraint);
-  /// Global constraint checked on complete assignments.
-  void add_global(std::string name, GlobalCheck is_satisfied);
-  /// Custom propagator; the model owns it.
+  /// Propagator; the model owns it. Returns it so the caller can inspect it later.
   Propagator& add_propagator(std::unique_ptr<Propagator> propagator);
+  /// A partial constraint is a propagator (woken on fix); this returns it as what it is.
+  PartialConstraint& add_partial(std::unique_ptr<PartialConstraint> constraint);
+  /// Global constraint checked on complete assignments: a propagator woken on_complete whose
+  /// run fails when `is_satisfied` is false.
+  void add_global(std::string name, GlobalCheck is_satisfied);
 
   // ---- Read access (used by the solver, handy for diagnostics and brute-force checkers). ----
   struct VariableDeclaration {
@@ -57,10 +58,6 @@ class Model {
     Value max = 0;
     std::vector<Value> sparse_values;  // ascending; empty when the domain is all of min..max
   };
-  struct GlobalConstraint {
-    std::string name;
-    GlobalCheck is_satisfied;
-  };
 
   std::size_t variable_count() const noexcept { return variables_.size(); }
   const std::string& name(Variable x) const { return declaration(x).name; }
@@ -68,14 +65,12 @@ class Model {
   /// Initial domain of `x`, ascending.
   std::vector<Value> initial_values(Variable x) const;
   const std::vector<BinaryConstraint>& binary_constraints() const noexcept { return binary_; }
-  const std::vector<std::unique_ptr<PartialConstraint>>& partial_constraints() const noexcept {
-    return partial_;
-  }
-  const std::vector<GlobalConstraint>& global_constraints() const noexcept { return global_; }
+  /// Every propagator, in the order of declaration (partial and global constraints included).
   const std::vector<std::unique_ptr<Propagator>>& propagators() const noexcept {
     return propagators_;
   }
-  /// Number of constraints (of any kind but global) whose scope contains `x`, counting a
+  /// Number of constraints (binary ones and propagators; global checks have an empty scope)
+  /// whose scope contains `x`, counting a
   /// variable repeated in one scope once per occurrence. Used by the dom/deg ordering.
   std::uint32_t degree(Variable x) const { return degrees_.at(x.index); }
 
@@ -89,8 +84,6 @@ class Model {
   std::vector<VariableDeclaration> variables_;
   std::vector<std::uint32_t> degrees_;
   std::vector<BinaryConstraint> binary_;
-  std::vector<std::unique_ptr<PartialConstraint>> partial_;
-  std::vector<GlobalConstraint> global_;
   std::vector<std::unique_ptr<Propagator>> propagators_;
 };
 

@@ -1,10 +1,12 @@
 #pragma once
 // csp::Solver: iterative depth-first search with a trail, propagation, limits and statistics.
 //
-// Search: chronological backtracking written as a loop over an explicit stack of choice points
-// (no recursion, so a search 10^6 decisions deep needs no call stack); every domain change and
-// every accepted partial-constraint notification is recorded on a trail and undone on
-// backtrack, so no node copies the domains.
+// Inside, three parts (csp/src): a propagation kernel (domains, trail, binary arcs and
+// propagators run to a fixpoint), branchers (how a node is split: csp::Branching), and a search
+// engine: chronological backtracking written as a loop over an explicit stack of choice points
+// (no recursion, so a search 10^6 decisions deep needs no call stack). Every domain change and
+// every propagator's undo token is recorded on the trail and undone on backtrack, so no node
+// copies the domains.
 
 #include <atomic>
 #include <cstdint>
@@ -88,8 +90,8 @@ struct SolveOptions {
 struct Statistics {
   /// Search-tree nodes explored, the root included (Gecode's convention).
   std::uint64_t nodes = 0;
-  /// Failed nodes: a domain wipe-out, a rejecting partial constraint, a failing propagator, or
-  /// a complete assignment violating a global constraint.
+  /// Failed nodes: a domain wipe-out or a failing propagator (a rejecting partial constraint
+  /// and a complete assignment violating a global constraint included).
   std::uint64_t failures = 0;
   /// Returns to a choice point to try its next alternative (for binary branching: refutations
   /// x != v; for d-way: values after the first).
@@ -97,9 +99,10 @@ struct Statistics {
   std::uint64_t solutions = 0;
   /// Arc revisions (forward-checking steps and AC-3 revise calls).
   std::uint64_t revisions = 0;
-  /// Constraint checks: support-table rows read or binary predicates evaluated, plus partial
-  /// constraint notifications and global checks.
+  /// Constraint checks: support-table rows read or binary predicates evaluated, plus the fixed
+  /// variables handed to propagators by Pruner::next_fixed (one per partial-constraint call).
   std::uint64_t constraint_checks = 0;
+  /// Runs of Propagator::propagate (global checks included).
   std::uint64_t propagator_runs = 0;
   /// Largest number of decisions on the search stack at once.
   std::uint64_t max_depth = 0;
@@ -152,7 +155,7 @@ class Solver {
 
  private:
   Model& model_;
-  std::unique_ptr<detail::Engine> engine_;
+  std::unique_ptr<detail::Kernel> kernel_;
 };
 
 /// Conveniences: the first solution (stored), all solutions (stored), or only their number.
