@@ -135,6 +135,11 @@ std::size_t EdgeCspModel::directed_edges(csp::Variable x, csp::Value v,
   return 1;
 }
 
+bool EdgeCspModel::forbid_edge(csp::Pruner& pruner, Index from, Index to) const {
+  const Direction d = direction_between(structure(), from, to);
+  return pruner.remove(*edge_variable(from, d), 1 - incoming_value(d));
+}
+
 std::uint64_t EdgeCspModel::closeness_to_start(csp::Variable x) const {
   const Ends& e = ends_[x.index];
   return std::uint64_t{start_distance()[e.west_or_north]} + start_distance()[e.east_or_south];

@@ -51,6 +51,20 @@ std::size_t LocationCspModel::directed_edges(csp::Variable x, csp::Value v,
   return count;
 }
 
+// The edge from -> to is outgoing at `from` and incoming at `to`: remove such values from both.
+bool LocationCspModel::forbid_edge(csp::Pruner& pruner, Index from, Index to) const {
+  const DirectionMask toward_to = direction_bit(direction_between(structure(), from, to));
+  const DirectionMask toward_from = direction_bit(direction_between(structure(), to, from));
+  const auto remove_where = [&](Index location, auto&& directs_from_to) {
+    const csp::Variable x = location_variable(location);
+    for (const csp::Value v : pruner.domains().values(x))
+      if (directs_from_to(static_cast<DirectionMask>(v)) && !pruner.remove(x, v)) return false;
+    return true;
+  };
+  return remove_where(from, [&](DirectionMask out) { return (out & toward_to) != 0; }) &&
+         remove_where(to, [&](DirectionMask out) { return (out & toward_from) == 0; });
+}
+
 std::uint64_t LocationCspModel::closeness_to_start(csp::Variable x) const {
   return start_distance()[location_of_[x.index]];
 }

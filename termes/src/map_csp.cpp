@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -142,39 +143,47 @@ bool properties_3_and_4_hold(const Structure& structure, std::span<const Directi
 
 namespace {
 
-// What the partial constraints that follow the map edge by edge share: each assignment directs
-// the edges of its variable (Location-CSP directs every edge twice, once from each end; the
-// second time the edge is already there and skipped), the edges an accepted assignment added
-// are undone newest first, and progress is reported, since these hear about every fixed
-// variable.
-class EdgeByEdgeConstraint : public csp::PartialConstraint {
+// What the propagators that follow the map edge by edge share: each variable fixed directs the
+// edges it decides (Location-CSP directs every edge twice, once from each end; the second time
+// the edge is already there and skipped); the number of edges it added is the undo token, and
+// undoing removes them newest first. Progress is reported here, since these hear about every
+// fixed variable. after_added() lets a propagator prune once a variable's edges are in.
+class EdgeByEdgePropagator : public csp::Propagator {
  public:
-  EdgeByEdgeConstraint(std::string name, const MapCspModel& model, std::vector<csp::Variable> scope)
-      : PartialConstraint(std::move(name), std::move(scope)), model_(model) {}
+  EdgeByEdgePropagator(std::string name, const MapCspModel& model, std::vector<csp::Variable> scope)
+      : Propagator(std::move(name), std::move(scope), csp::PropagatorWake::on_fix),
+        model_(model) {}
 
-  bool on_assign(const csp::DomainView&, csp::Variable x, csp::Value v) final {
-    std::array<DirectedEdge, 4> edges;
-    const std::size_t count = model_.directed_edges(x, v, edges);
-    std::uint8_t added = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-      switch (add(edges[k])) {
-        case Added::already: break;
-        case Added::added: ++added; break;
-        case Added::rejected:
-          for (; added > 0; --added) remove_newest();  // a rejected call leaves no trace
-          return false;
+  // Variables its own removals fix come back through next_fixed() in the same run, so every
+  // run ends at the fixpoint.
+  csp::PropagationStatus propagate(csp::Pruner& pruner) final {
+    while (const std::optional<csp::Variable> x = pruner.next_fixed()) {
+      std::array<DirectedEdge, 4> edges;
+      const std::size_t count = model_.directed_edges(*x, pruner.domains().value(*x), edges);
+      std::uint8_t added = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        switch (add(edges[k])) {
+          case Added::already: break;
+          case Added::added: edges[added++] = edges[k]; break;
+          case Added::rejected:
+            for (; added > 0; --added) remove_newest();  // a failing run leaves no trace
+            return csp::PropagationStatus::failed;
+        }
       }
+      pruner.save_for_undo(added);
+      ++assigned_;
+      if ((++assignments_ & 1023u) == 0 && model_.progress() != nullptr)
+        model_.progress()->report("search: variables assigned", assigned_,
+                                  model_.csp_model().variable_count());
+      if (!after_added(pruner, std::span<const DirectedEdge>(edges.data(), added)))
+        return csp::PropagationStatus::failed;
     }
-    added_per_assignment_.push_back(added);
-    if ((++assignments_ & 1023u) == 0 && model_.progress() != nullptr)
-      model_.progress()->report("search: variables assigned", added_per_assignment_.size(),
-                                model_.csp_model().variable_count());
-    return true;
+    return csp::PropagationStatus::fixpoint;
   }
 
-  void on_unassign(const csp::DomainView&, csp::Variable, csp::Value) final {
-    for (std::uint8_t n = added_per_assignment_.back(); n > 0; --n) remove_newest();
-    added_per_assignment_.pop_back();
+  void undo(const csp::DomainView&, std::uint64_t added) final {
+    for (; added > 0; --added) remove_newest();
+    --assigned_;
   }
 
  protected:
@@ -183,23 +192,28 @@ class EdgeByEdgeConstraint : public csp::PartialConstraint {
   virtual Added add(const DirectedEdge& edge) = 0;
   // Undoes the newest edge that add() accepted.
   virtual void remove_newest() = 0;
+  // Called with the edges a variable has just added; may remove values; false on a wipe-out.
+  virtual bool after_added(csp::Pruner&, std::span<const DirectedEdge>) { return true; }
   const MapCspModel& model() const { return model_; }
 
  private:
   const MapCspModel& model_;
-  std::vector<std::uint8_t> added_per_assignment_;  // one entry per accepted on_assign
-  std::uint64_t assignments_ = 0;
+  std::uint64_t assigned_ = 0;     // variables whose edges are in (saved, not undone)
+  std::uint64_t assignments_ = 0;  // ever, for the progress reports
 };
 
-// Property 1 as a partial constraint (Sec. 4 and 5: "no cycle" on partial assignments). Every
-// assignment adds the edges it directs to a dynamic topological order (Pearce & Kelly 2006), which
-// rejects an edge closing a cycle after searching only the affected region; undoing an assignment
-// removes its edges in O(1) each.
-class NoCycleConstraint final : public EdgeByEdgeConstraint {
+// Property 1 as a propagator (Sec. 4 and 5: "no cycle" on partial assignments). Every fixed
+// variable adds the edges it directs to a dynamic topological order (Pearce & Kelly 2006), which
+// rejects an edge closing a cycle after searching only the affected region; undoing removes the
+// edges in O(1) each. It also prunes, in O(1) per added edge: the shortest cycles of the grid go
+// around a unit square, so when the new edge and a second one make a directed path of length 3
+// around a square with the other square edge (which the path would close) still undirected, the
+// closing direction is forbidden and that edge must take the reverse direction.
+class NoCyclePropagator final : public EdgeByEdgePropagator {
  public:
-  NoCycleConstraint(const MapCspModel& model, std::vector<csp::Variable> scope,
+  NoCyclePropagator(const MapCspModel& model, std::vector<csp::Variable> scope,
                     std::span<const Index> initial_order)
-      : EdgeByEdgeConstraint("no cycle (Property 1)", model, std::move(scope)),
+      : EdgeByEdgePropagator("no cycle (Property 1)", model, std::move(scope)),
         order_(model.structure(), initial_order) {}
 
   const DynamicTopologicalOrder& order() const { return order_; }
@@ -216,18 +230,47 @@ class NoCycleConstraint final : public EdgeByEdgeConstraint {
     added_edges_.pop_back();
   }
 
+  bool after_added(csp::Pruner& pruner, std::span<const DirectedEdge> edges) override {
+    for (const DirectedEdge& edge : edges)
+      if (!prune_squares_of(pruner, edge)) return false;
+    return true;
+  }
+
+  // The directed 4-cycles through u -> v run u -> v -> v' -> u' -> u around the squares on
+  // either side of the edge (u' and v' the neighbours of u and v on that side). Of the three
+  // other edges, two directed along the cycle force the third, if undirected, the other way.
+  bool prune_squares_of(csp::Pruner& pruner, const DirectedEdge& edge) {
+    const Structure& s = model().structure();
+    const Direction along = direction_between(s, edge.from, edge.to);
+    const auto perpendicular = static_cast<Direction>((static_cast<unsigned>(along) + 1) & 3u);
+    for (const Direction side : {perpendicular, opposite(perpendicular)}) {
+      const Index u2 = s.neighbour(edge.from, side), v2 = s.neighbour(edge.to, side);
+      if (u2 == no_index || v2 == no_index) continue;
+      const std::array<DirectedEdge, 3> rest{{{edge.to, v2}, {v2, u2}, {u2, edge.from}}};
+      int directed = 0, undirected = -1;
+      for (int k = 0; k < 3; ++k) {
+        if (order_.has_edge(rest[k].from, rest[k].to)) ++directed;
+        else if (!order_.has_edge(rest[k].to, rest[k].from)) undirected = k;
+      }
+      if (directed == 2 && undirected >= 0 &&
+          !model().forbid_edge(pruner, rest[undirected].from, rest[undirected].to))
+        return false;
+    }
+    return true;
+  }
+
   DynamicTopologicalOrder order_;
   std::vector<DirectedEdge> added_edges_;  // newest last
 };
 
 // Property 1 by the faces of the location graph (docs/compilers.md, "sat"; the option "faces"
-// of AcyclicityCheck). Per face it counts the assigned edges, how many of them agree with the
+// of AcyclicityCheck), checking only. Per face it counts the assigned edges, how many of them agree with the
 // face's walk, and the rising angles between two assigned consecutive darts; it rejects a face
 // that becomes a directed cycle or gets more than k rising angles (k exits).
-class FaceConstraint final : public EdgeByEdgeConstraint {
+class FacePropagator final : public EdgeByEdgePropagator {
  public:
-  FaceConstraint(const MapCspModel& model, std::vector<csp::Variable> scope)
-      : EdgeByEdgeConstraint("faces (Property 1)", model, std::move(scope)),
+  FacePropagator(const MapCspModel& model, std::vector<csp::Variable> scope)
+      : EdgeByEdgePropagator("faces (Property 1)", model, std::move(scope)),
         edges_(model.structure()),
         rising_limit_(static_cast<unsigned>(model.structure().exits().size())),
         dart_assigned_(2 * edges_.count(), 0),
@@ -369,7 +412,7 @@ void MapCspModel::add_shared_constraints() {
   });
   bool cycle_check = true;
   if (acyclicity_ == AcyclicityCheck::faces) {
-    model_.add_partial(std::make_unique<FaceConstraint>(*this, scope));
+    model_.add_propagator(std::make_unique<FacePropagator>(*this, scope));
     // The faces are all of Property 1 only with the start and the exits on the outer face.
     const LocationEdges edges(structure_);
     const LocationGraphFaces faces(structure_, edges);
@@ -377,12 +420,12 @@ void MapCspModel::add_shared_constraints() {
     for (const Index e : structure_.exits()) cycle_check |= !on_outer_face(faces, e);
   }
   if (cycle_check) {
-    auto& no_cycle = static_cast<NoCycleConstraint&>(model_.add_partial(
-        std::make_unique<NoCycleConstraint>(*this, std::move(scope), initial_order)));
+    auto& no_cycle = static_cast<NoCyclePropagator&>(model_.add_propagator(
+        std::make_unique<NoCyclePropagator>(*this, std::move(scope), initial_order)));
     topological_order_ = &no_cycle.order();
   }
-  // Properties 3 and 4 (Sec. 4: the global constraint). With the partial constraints they already
-  // follow (fact 4 of docs/compilers.md), but a location without any edge is seen by no partial constraint.
+  // Properties 3 and 4 (Sec. 4: the global constraint). With the propagators they already
+  // follow (fact 4 of docs/compilers.md), but a location without any edge is seen by none.
   model_.add_global("Properties 3 and 4 (reachability)", [this](const csp::DomainView& domains) {
     return properties_3_and_4_hold(structure_, outgoing_directions(domains));
   });

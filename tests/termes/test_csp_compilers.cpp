@@ -375,6 +375,21 @@ TEST_CASE("generated families: random buildable compiled, rafts and random unbui
   }
 }
 
+TEST_CASE("the no-cycle propagator forbids the edge closing a unit square", "[csp-compilers]") {
+  // Counts of the exhaustive search on the 12 x 12 raft (seed 1); with the cycle check only
+  // rejecting, Edge-CSP took 75841 nodes / 37921 failures and Location-CSP 26817 / 14535.
+  const Structure raft = generate(Family::rafts, {12, 1, 7}).structure;
+  const std::pair<std::string, std::pair<std::uint64_t, std::uint64_t>> expected[] = {
+      {"edge-csp", {22113, 11057}}, {"location-csp", {2564, 1311}}};
+  for (const auto& [name, counts] : expected) {
+    INFO(name);
+    const CompileResult result = run_compiler(compiler_named(name), raft);
+    CHECK(result.status == CompileStatus::unbuildable);
+    CHECK(result.statistics.nodes == counts.first);
+    CHECK(result.statistics.failures == counts.second);
+  }
+}
+
 TEST_CASE("node and time limits and cancellation give undecided, never a wrong verdict",
           "[csp-compilers]") {
   // A flat 10 x 10 square whose bottom-right 2 x 2 corner is walled off by holes except for one

@@ -1,4 +1,4 @@
-// Incremental cycle detection on the grid for the CSP compilers' "no cycle" partial constraint
+// Incremental cycle detection on the grid for the CSP compilers' "no cycle" propagator
 // (Property 1; Sec. 4 and 5). A directed graph on the locations of a structure, whose edges join
 // 4-adjacent locations, kept acyclic together with a topological order of its vertices by the
 // dynamic topological sort of Pearce & Kelly ("A dynamic topological sort algorithm for directed

@@ -3,8 +3,9 @@
 // binary constraints. Everything else is here, written once:
 //  * the local conditions at one location (Property 2 and the sink/source condition of fact 4 in docs/compilers.md),
 //    from which Edge-CSP builds its binary and partial constraints and Location-CSP its domains;
-//  * the "no cycle" partial constraint (Property 1), incremental through a dynamic topological
-//    order (Pearce & Kelly 2006; termes/dynamic_topological_order.hpp);
+//  * the "no cycle" propagator (Property 1), incremental through a dynamic topological order
+//    (Pearce & Kelly 2006; termes/dynamic_topological_order.hpp), which also forbids the edge
+//    that would close a directed cycle around a unit square;
 //  * the global constraint "Properties 3 and 4" on complete assignments;
 //  * the paper's orderings (next variable closest to the start, values pointing away from the
 //    start first) and the names by which CompileOptions selects them or the engine's generic
@@ -100,7 +101,7 @@ std::vector<std::uint32_t> start_distances(const Structure& structure);
 // How the models state Property 1 (parameter "acyclicity" of both CSP compilers):
 //  cycle_check  (default, the paper's) the incremental cycle check of a dynamic topological order;
 //  faces        the face constraints of the sat compiler (docs/compilers.md, "sat"), as one
-//               partial constraint: a face of the location graph whose edges are all assigned
+//               propagator that only checks: a face of the location graph whose edges are all assigned
 //               must not be a directed cycle, and no face may have more than k rising angles
 //               (k exits) among its assigned edges. With the start and the exits on the outer
 //               face this is all of Property 1; otherwise the cycle check is kept as well.
@@ -142,6 +143,9 @@ class MapCspModel {
   // The edges whose direction x = v decides: Edge-CSP one, Location-CSP those of the location.
   virtual std::size_t directed_edges(csp::Variable x, csp::Value v,
                                      std::array<DirectedEdge, 4>& edges) const = 0;
+  // Removes the values that would direct the edge from -> to (4-adjacent locations); false on a
+  // wipe-out. The no-cycle propagator forbids with it the edge that would close a cycle.
+  virtual bool forbid_edge(csp::Pruner& pruner, Index from, Index to) const = 0;
   // Key of the paper's variable ordering: smaller is closer to the start.
   virtual std::uint64_t closeness_to_start(csp::Variable x) const = 0;
   // What a complete assignment chooses, for messages: e.g. "directions to the 12 edges".
@@ -170,8 +174,8 @@ class MapCspModel {
   // Marks the model unbuildable if some location has no locally valid choice; returns whether
   // every location has one.
   bool check_local_validity();
-  // Adds the "no cycle" partial constraint and the global "Properties 3 and 4" constraint over
-  // every variable declared so far.
+  // Adds the "no cycle" propagator (or the face constraints) and the global "Properties 3 and
+  // 4" constraint over every variable declared so far.
   void add_shared_constraints();
 
  private:
