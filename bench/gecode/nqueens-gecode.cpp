@@ -1,4 +1,4 @@
-// N-Queens on Gecode 6.2, used only by compare-nqueens.sh to compare the TERMES CSP engine
+// N-Queens on Gecode 6.2, used only by compare.sh to compare the TERMES CSP engine
 // (csp/) with Gecode on the same model. Not part of the CMake build.
 //
 // Model: one variable per row, value = column; for every pair of rows i < j three binary
