@@ -2,8 +2,6 @@
 
 #include <bit>
 
-#include "kernel.hpp"
-
 namespace csp {
 
 Value DomainView::min(Variable x) const {
@@ -43,29 +41,5 @@ std::vector<Value> DomainView::values(Variable x) const {
   for_each_value(x, [&](Value v) { result.push_back(v); });
   return result;
 }
-
-bool Pruner::remove(Variable x, Value v) {
-  kernel_.check_variable(x, "remove");
-  return kernel_.remove_value(x.index, v);
-}
-
-bool Pruner::assign(Variable x, Value v) {
-  kernel_.check_variable(x, "assign");
-  return kernel_.assign_value(x.index, v);
-}
-
-bool Pruner::remove_below(Variable x, Value lowest_kept) {
-  kernel_.check_variable(x, "remove_below");
-  return kernel_.remove_values_below(x.index, lowest_kept);
-}
-
-bool Pruner::remove_above(Variable x, Value highest_kept) {
-  kernel_.check_variable(x, "remove_above");
-  return kernel_.remove_values_above(x.index, highest_kept);
-}
-
-std::optional<Variable> Pruner::next_fixed() { return kernel_.next_fixed(propagator_); }
-
-void Pruner::save_for_undo(std::uint64_t token) { kernel_.save_for_undo(propagator_, token); }
 
 }  // namespace csp

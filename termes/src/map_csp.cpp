@@ -239,6 +239,7 @@ class NoCyclePropagator final : public EdgeByEdgePropagator {
   // The directed 4-cycles through u -> v run u -> v -> v' -> u' -> u around the squares on
   // either side of the edge (u' and v' the neighbours of u and v on that side). Of the three
   // other edges, two directed along the cycle force the third, if undirected, the other way.
+  // The edges are read from the order's direction masks, whose directions are known here.
   bool prune_squares_of(csp::Pruner& pruner, const DirectedEdge& edge) {
     const Structure& s = model().structure();
     const Direction along = direction_between(s, edge.from, edge.to);
@@ -246,15 +247,19 @@ class NoCyclePropagator final : public EdgeByEdgePropagator {
     for (const Direction side : {perpendicular, opposite(perpendicular)}) {
       const Index u2 = s.neighbour(edge.from, side), v2 = s.neighbour(edge.to, side);
       if (u2 == no_index || v2 == no_index) continue;
-      const std::array<DirectedEdge, 3> rest{{{edge.to, v2}, {v2, u2}, {u2, edge.from}}};
+      // The rest of the cycle: each edge as its tail and the direction from it to its head.
+      const std::array<std::pair<Index, Direction>, 3> rest{
+          {{edge.to, side}, {v2, opposite(along)}, {u2, opposite(side)}}};
       int directed = 0, undirected = -1;
       for (int k = 0; k < 3; ++k) {
-        if (order_.has_edge(rest[k].from, rest[k].to)) ++directed;
-        else if (!order_.has_edge(rest[k].to, rest[k].from)) undirected = k;
+        const auto [tail, d] = rest[k];
+        if (order_.outgoing(tail) & direction_bit(d)) ++directed;
+        else if (!(order_.incoming(tail) & direction_bit(d))) undirected = k;
       }
-      if (directed == 2 && undirected >= 0 &&
-          !model().forbid_edge(pruner, rest[undirected].from, rest[undirected].to))
-        return false;
+      if (directed == 2 && undirected >= 0) {
+        const auto [tail, d] = rest[undirected];
+        if (!model().forbid_edge(pruner, tail, s.neighbour(tail, d))) return false;
+      }
     }
     return true;
   }
