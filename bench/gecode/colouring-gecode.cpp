@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+#include "all-solutions.hpp"
+
 namespace {
 
 struct Graph {
@@ -88,19 +90,5 @@ int main(int argc, char** argv) {
   }
   const auto start = std::chrono::steady_clock::now();
   const Graph graph = read_dimacs(argv[1]);
-  auto* root = new Colouring(graph, static_cast<int>(colours));
-  Gecode::DFS<Colouring> engine(root);
-  delete root;
-  unsigned long long solutions = 0;
-  while (Colouring* solution = engine.next()) {
-    ++solutions;
-    delete solution;
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const Gecode::Search::Statistics statistics = engine.statistics();
-  std::printf("solutions=%llu nodes=%lu failures=%lu seconds=%.6f\n", solutions,
-              static_cast<unsigned long>(statistics.node),
-              static_cast<unsigned long>(statistics.fail), seconds);
-  return 0;
+  return print_all_solutions(new Colouring(graph, static_cast<int>(colours)), start);
 }

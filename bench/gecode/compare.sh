@@ -65,7 +65,7 @@ trap 'rm -rf "$work"' EXIT
 if [[ "$problem" == nqueens ]]; then
   n="${n:-12}"
   is_count "$n" 1 64 || usage "--n must be an integer in 1..64, got '$n'"
-  g++ -O2 -std=c++17 "$here/nqueens-gecode.cpp" -o "$work/gecode" \
+  g++ -O2 -std=c++17 -I"$here" "$here/nqueens-gecode.cpp" -o "$work/gecode" \
       -lgecodesearch -lgecodeminimodel -lgecodeint -lgecodekernel -lgecodesupport
   gecode_arguments=("$n")
   engine_arguments=(nqueens "$n")
@@ -95,7 +95,7 @@ else
   fi
   is_count "$colours" 1 1000000 || usage "--colours must be a positive integer, got '$colours'"
   title="$title with $colours colours"
-  g++ -O2 -std=c++17 "$here/colouring-gecode.cpp" -o "$work/gecode" \
+  g++ -O2 -std=c++17 -I"$here" "$here/colouring-gecode.cpp" -o "$work/gecode" \
       -lgecodesearch -lgecodeint -lgecodekernel -lgecodesupport
   gecode_arguments=("$graph" "$colours")
   engine_arguments=(colouring "$graph" --colours "$colours")

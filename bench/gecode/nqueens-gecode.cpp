@@ -18,6 +18,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "all-solutions.hpp"
+
 namespace {
 
 class Queens : public Gecode::Space {
@@ -53,19 +55,5 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto start = std::chrono::steady_clock::now();
-  auto* root = new Queens(static_cast<int>(n));
-  Gecode::DFS<Queens> engine(root);
-  delete root;
-  unsigned long long solutions = 0;
-  while (Queens* solution = engine.next()) {
-    ++solutions;
-    delete solution;
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const Gecode::Search::Statistics statistics = engine.statistics();
-  std::printf("solutions=%llu nodes=%lu failures=%lu seconds=%.6f\n", solutions,
-              static_cast<unsigned long>(statistics.node),
-              static_cast<unsigned long>(statistics.fail), seconds);
-  return 0;
+  return print_all_solutions(new Queens(static_cast<int>(n)), start);
 }
