@@ -168,9 +168,15 @@ void ValueSelection::append_ordered(std::uint32_t var, std::vector<Value>& value
       break;
     case ValueOrder::custom: {
       ordering_->order(domains, Variable{var}, appended);
-      std::vector<Value> check(appended.begin(), appended.end());
-      std::sort(check.begin(), check.end());
-      if (check != domains.values(Variable{var})) {
+      // A permutation of the domain: sorted, it is the domain again (no allocation per node).
+      sorted_.assign(appended.begin(), appended.end());
+      std::sort(sorted_.begin(), sorted_.end());
+      bool permuted = sorted_.size() == domains.size(Variable{var});
+      std::size_t next = 0;
+      domains.for_each_value(Variable{var}, [&](Value v) {
+        permuted = permuted && next < sorted_.size() && sorted_[next++] == v;
+      });
+      if (!permuted) {
         throw std::logic_error("csp: the custom value ordering changed the set of values of '" +
                                kernel_.model().name(Variable{var}) + "' instead of permuting it");
       }

@@ -83,7 +83,6 @@ Kernel::Kernel(Model& model, const BuildCheck& check)
   arc_queued_.assign(network_.arc_count(), 0);
   propagator_queued_.assign(propagators_.size(), 0);
   newly_fixed_.resize(propagators_.size());
-  newly_fixed_taken_.assign(propagators_.size(), 0);
 }
 
 void Kernel::check_variable(Variable x, const char* operation) const {
@@ -109,8 +108,6 @@ void Kernel::reset(VariableOrdering& ordering) {
   for (std::vector<std::uint32_t>& fixed : newly_fixed_) {
     fixed.clear();
   }
-  std::fill(newly_fixed_taken_.begin(), newly_fixed_taken_.end(), 0);
-  propagators_with_news_.clear();
   running_ = no_propagator;
   failed_ = false;
   wake_arcs_on_any_change_ = false;
@@ -236,11 +233,9 @@ void Kernel::wake(std::uint32_t propagator) {
 
 // Records that `var` got fixed for the propagators watching it (Pruner::next_fixed), and wakes
 // them.
+// A propagator with news is therefore queued or running, which is what clear_queues relies on.
 void Kernel::tell_fixed(std::uint32_t var, std::span<const std::uint32_t> propagators) {
   for (const std::uint32_t index : propagators) {
-    if (newly_fixed_[index].empty()) {
-      propagators_with_news_.push_back(index);
-    }
     newly_fixed_[index].push_back(var);
     wake(index);
   }
@@ -360,19 +355,6 @@ bool Kernel::revise_with_predicates(const Arc& arc) {
 
 // ---- Propagators ----
 
-std::optional<Variable> Kernel::next_fixed(std::uint32_t propagator) {
-  const std::vector<std::uint32_t>& fixed = newly_fixed_[propagator];
-  std::uint32_t& taken = newly_fixed_taken_[propagator];
-  while (taken < fixed.size()) {
-    const std::uint32_t var = fixed[taken++];
-    if (sizes_[var] == 1) {  // not wiped out since
-      ++statistics_.constraint_checks;
-      return Variable{var};
-    }
-  }
-  return std::nullopt;
-}
-
 void Kernel::save_for_undo(std::uint32_t propagator, std::uint64_t token) {
   trail_.push_back({token, propagator, undo_token_slot});
 }
@@ -383,11 +365,11 @@ bool Kernel::run_propagator(std::uint32_t index) {
   ++statistics_.propagator_runs;
   running_ = index;
   running_woke_itself_ = false;
-  Pruner pruner(*this, view_, index);
+  Pruner pruner(*this, view_, index, newly_fixed_[index]);
   const PropagationStatus status = propagators_[index]->propagate(pruner);
   running_ = no_propagator;
+  statistics_.constraint_checks += pruner.handed_out_;
   newly_fixed_[index].clear();
-  newly_fixed_taken_[index] = 0;
   if (status == PropagationStatus::failed || failed_) {
     return false;
   }
@@ -420,7 +402,6 @@ bool Kernel::propagate() {
         break;
       }
     } else {
-      propagators_with_news_.clear();  // every propagator with news has run since
       return true;
     }
   }
@@ -433,15 +414,13 @@ void Kernel::clear_queues() {
     arc_queued_[arc_queue_.pop()] = 0;
   }
   while (!propagator_queue_.empty()) {
-    propagator_queued_[propagator_queue_.pop()] = 0;
+    const std::uint32_t index = propagator_queue_.pop();
+    propagator_queued_[index] = 0;
+    newly_fixed_[index].clear();  // only queued propagators have news (see tell_fixed)
   }
   while (!complete_queue_.empty()) {
     propagator_queued_[complete_queue_.pop()] = 0;
   }
-  for (const std::uint32_t index : propagators_with_news_) {
-    newly_fixed_[index].clear();
-  }
-  propagators_with_news_.clear();
   failed_ = false;
 }
 
@@ -507,7 +486,8 @@ void Kernel::undo_to(std::size_t mark) {
 
 namespace csp {
 
-// csp::Pruner, the kernel's interface to propagators (here, so that the calls inline).
+// csp::Pruner, the kernel's interface to propagators, and csp::PartialConstraint, its commonest
+// user (here, so that the calls inline).
 
 bool Pruner::remove(Variable x, Value v) {
   kernel_.check_variable(x, "remove");
@@ -529,8 +509,23 @@ bool Pruner::remove_above(Variable x, Value highest_kept) {
   return kernel_.remove_values_above(x.index, highest_kept);
 }
 
-std::optional<Variable> Pruner::next_fixed() { return kernel_.next_fixed(propagator_); }
-
 void Pruner::save_for_undo(std::uint64_t token) { kernel_.save_for_undo(propagator_, token); }
+
+// A partial constraint's undo token: the variable's index in the high half, the value in the low.
+PropagationStatus PartialConstraint::propagate(Pruner& pruner) {
+  while (const std::optional<Variable> x = pruner.next_fixed()) {
+    const Value v = pruner.domains().value(*x);
+    if (!on_assign(pruner.domains(), *x, v)) {
+      return PropagationStatus::failed;
+    }
+    pruner.save_for_undo(std::uint64_t{x->index} << 32 | static_cast<std::uint32_t>(v));
+  }
+  return PropagationStatus::fixpoint;
+}
+
+void PartialConstraint::undo(const DomainView& domains, std::uint64_t token) {
+  on_unassign(domains, Variable{static_cast<std::uint32_t>(token >> 32)},
+              static_cast<Value>(static_cast<std::uint32_t>(token)));
+}
 
 }  // namespace csp

@@ -6,7 +6,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -109,7 +108,6 @@ class Kernel {
   Statistics& statistics() { return statistics_; }
 
   // For csp::Pruner.
-  std::optional<Variable> next_fixed(std::uint32_t propagator);
   void save_for_undo(std::uint32_t propagator, std::uint64_t token);
 
  private:
@@ -155,11 +153,8 @@ class Kernel {
   IndexQueue propagator_queue_;
   IndexQueue complete_queue_;  // on_complete propagators: run when all else is at its fixpoint
   std::vector<std::uint8_t> propagator_queued_;
-  // Per propagator: the variables of its scope fixed since its last run, and how many of them
-  // next_fixed() has handed out in the current run.
+  // Per propagator: the variables of its scope fixed since its last run (Pruner::next_fixed).
   std::vector<std::vector<std::uint32_t>> newly_fixed_;
-  std::vector<std::uint32_t> newly_fixed_taken_;
-  std::vector<std::uint32_t> propagators_with_news_;  // those whose newly_fixed_ is not empty
   std::uint32_t running_ = no_propagator;  // the propagator inside propagate(), if any
   bool running_woke_itself_ = false;
   std::uint32_t unfixed_count_ = 0;  // variables with domain size >= 2

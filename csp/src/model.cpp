@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -145,23 +144,6 @@ void Model::add_allowed_pairs(Variable x, Variable y, std::vector<std::pair<Valu
 void Model::add_forbidden_pairs(Variable x, Variable y, std::vector<std::pair<Value, Value>> pairs,
                                 std::string name) {
   add_table(x, y, std::move(pairs), BinaryConstraint::Form::forbidden_pairs, std::move(name));
-}
-
-// A partial constraint's undo token: the variable's index in the high half, the value in the low.
-PropagationStatus PartialConstraint::propagate(Pruner& pruner) {
-  while (const std::optional<Variable> x = pruner.next_fixed()) {
-    const Value v = pruner.domains().value(*x);
-    if (!on_assign(pruner.domains(), *x, v)) {
-      return PropagationStatus::failed;
-    }
-    pruner.save_for_undo(std::uint64_t{x->index} << 32 | static_cast<std::uint32_t>(v));
-  }
-  return PropagationStatus::fixpoint;
-}
-
-void PartialConstraint::undo(const DomainView& domains, std::uint64_t token) {
-  on_unassign(domains, Variable{static_cast<std::uint32_t>(token >> 32)},
-              static_cast<Value>(static_cast<std::uint32_t>(token)));
 }
 
 Propagator& Model::add_propagator(std::unique_ptr<Propagator> propagator) {

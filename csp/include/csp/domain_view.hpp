@@ -33,10 +33,27 @@ class DomainView {
   bool is_fixed(Variable x) const { return sizes_[x.index] == 1; }
 
   /// The value of a fixed variable (precondition: is_fixed(x)); for an unfixed one, its minimum.
+  /// These three are inline: propagators call them once or more per fixed variable.
   Value value(Variable x) const { return min(x); }
-  Value min(Variable x) const;
+  Value min(Variable x) const {
+    const std::uint32_t first = word_begin_[x.index];
+    for (std::uint32_t slot = first; slot < word_begin_[x.index + 1]; ++slot) {
+      if (words_[slot] != 0) {
+        return base_[x.index] + static_cast<Value>((slot - first) * 64) +
+               std::countr_zero(words_[slot]);
+      }
+    }
+    return base_[x.index];  // empty domain (only seen inside a failing propagation)
+  }
   Value max(Variable x) const;
-  bool contains(Variable x, Value v) const;
+  bool contains(Variable x, Value v) const {
+    const std::int64_t bit = std::int64_t{v} - base_[x.index];
+    const std::uint32_t first = word_begin_[x.index];
+    if (bit < 0 || bit >= std::int64_t{word_begin_[x.index + 1] - first} * 64) {
+      return false;
+    }
+    return (words_[first + static_cast<std::uint32_t>(bit / 64)] >> (bit % 64)) & 1U;
+  }
 
   /// Calls `visit(value)` for every value of the domain of `x`, in ascending order.
   template <class Visitor>
@@ -84,20 +101,34 @@ class Pruner {
   bool remove_above(Variable x, Value highest_kept);
 
   /// The next variable of the scope fixed since the previous run, in fixing order (this run's
-  /// own fixings included, as they happen); nullopt when there is none left.
-  std::optional<Variable> next_fixed();
+  /// own fixings included, as they happen); nullopt when there is none left. Inline: a partial
+  /// constraint takes one per fixed variable.
+  std::optional<Variable> next_fixed() {
+    while (taken_ < fixed_.size()) {
+      const Variable x{fixed_[taken_++]};
+      if (domains_.is_fixed(x)) {  // not wiped out since
+        ++handed_out_;
+        return x;
+      }
+    }
+    return std::nullopt;
+  }
   /// Records `token` on the trail: Propagator::undo(domains, token) is called when the search
   /// backtracks above this point.
   void save_for_undo(std::uint64_t token);
 
  private:
   friend class detail::Kernel;
-  Pruner(detail::Kernel& kernel, const DomainView& domains, std::uint32_t propagator)
-      : kernel_(kernel), domains_(domains), propagator_(propagator) {}
+  Pruner(detail::Kernel& kernel, const DomainView& domains, std::uint32_t propagator,
+         const std::vector<std::uint32_t>& fixed)
+      : kernel_(kernel), domains_(domains), propagator_(propagator), fixed_(fixed) {}
 
   detail::Kernel& kernel_;
   const DomainView& domains_;
-  std::uint32_t propagator_;  // index of the running propagator in the kernel
+  std::uint32_t propagator_;                 // index of the running propagator in the kernel
+  const std::vector<std::uint32_t>& fixed_;  // its newly fixed variables (grows during the run)
+  std::size_t taken_ = 0;                    // how many of them next_fixed() has looked at
+  std::uint64_t handed_out_ = 0;             // how many it has returned (constraint checks)
 };
 
 }  // namespace csp
