@@ -1,4 +1,4 @@
-// N-Queens on Gecode 6.2, used only by compare-nqueens.sh to compare the TERMES CSP engine
+// N-Queens on Gecode 6.2, used only by compare.sh to compare the TERMES CSP engine
 // (csp/) with Gecode on the same model. Not part of the CMake build.
 //
 // Model: one variable per row, value = column; for every pair of rows i < j three binary
@@ -17,6 +17,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+
+#include "all-solutions.hpp"
 
 namespace {
 
@@ -53,19 +55,5 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto start = std::chrono::steady_clock::now();
-  auto* root = new Queens(static_cast<int>(n));
-  Gecode::DFS<Queens> engine(root);
-  delete root;
-  unsigned long long solutions = 0;
-  while (Queens* solution = engine.next()) {
-    ++solutions;
-    delete solution;
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const Gecode::Search::Statistics statistics = engine.statistics();
-  std::printf("solutions=%llu nodes=%lu failures=%lu seconds=%.6f\n", solutions,
-              static_cast<unsigned long>(statistics.node),
-              static_cast<unsigned long>(statistics.fail), seconds);
-  return 0;
+  return print_all_solutions(new Queens(static_cast<int>(n)), start);
 }

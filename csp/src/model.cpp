@@ -1,6 +1,7 @@
 #include "csp/model.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -145,24 +146,6 @@ void Model::add_forbidden_pairs(Variable x, Variable y, std::vector<std::pair<Va
   add_table(x, y, std::move(pairs), BinaryConstraint::Form::forbidden_pairs, std::move(name));
 }
 
-PartialConstraint& Model::add_partial(std::unique_ptr<PartialConstraint> constraint) {
-  if (!constraint) {
-    throw std::invalid_argument("Model::add_partial: null constraint");
-  }
-  count_scope(constraint->scope(), "Model::add_partial: " +
-                                       describe(constraint->name(), "partial constraint"));
-  partial_.push_back(std::move(constraint));
-  return *partial_.back();
-}
-
-void Model::add_global(std::string name, GlobalCheck is_satisfied) {
-  if (!is_satisfied) {
-    throw std::invalid_argument("Model::add_global: " + describe(name, "global constraint") +
-                                " has an empty check");
-  }
-  global_.push_back({std::move(name), std::move(is_satisfied)});
-}
-
 Propagator& Model::add_propagator(std::unique_ptr<Propagator> propagator) {
   if (!propagator) {
     throw std::invalid_argument("Model::add_propagator: null propagator");
@@ -171,6 +154,43 @@ Propagator& Model::add_propagator(std::unique_ptr<Propagator> propagator) {
               "Model::add_propagator: " + describe(propagator->name(), "propagator"));
   propagators_.push_back(std::move(propagator));
   return *propagators_.back();
+}
+
+PartialConstraint& Model::add_partial(std::unique_ptr<PartialConstraint> constraint) {
+  if (!constraint) {
+    throw std::invalid_argument("Model::add_partial: null constraint");
+  }
+  PartialConstraint& added = *constraint;
+  add_propagator(std::move(constraint));
+  return added;
+}
+
+namespace {
+
+// A global check as a propagator: run once on each complete assignment.
+class GlobalCheckPropagator final : public Propagator {
+ public:
+  GlobalCheckPropagator(std::string name, GlobalCheck is_satisfied)
+      : Propagator(std::move(name), {}, PropagatorWake::on_complete),
+        is_satisfied_(std::move(is_satisfied)) {}
+
+  PropagationStatus propagate(Pruner& pruner) override {
+    return is_satisfied_(pruner.domains()) ? PropagationStatus::fixpoint
+                                           : PropagationStatus::failed;
+  }
+
+ private:
+  GlobalCheck is_satisfied_;
+};
+
+}  // namespace
+
+void Model::add_global(std::string name, GlobalCheck is_satisfied) {
+  if (!is_satisfied) {
+    throw std::invalid_argument("Model::add_global: " + describe(name, "global constraint") +
+                                " has an empty check");
+  }
+  add_propagator(std::make_unique<GlobalCheckPropagator>(std::move(name), std::move(is_satisfied)));
 }
 
 }  // namespace csp
