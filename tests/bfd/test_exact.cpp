@@ -4,7 +4,6 @@
 #include <catch2/catch.hpp>
 
 #include <limits>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -179,27 +178,25 @@ TEST_CASE("exact's default objective returns the candidate map estimated to buil
 
 TEST_CASE("where both greedy phases get stuck, exact's default objective compares the CSP "
           "compilers' maps with the solver's", "[exact]") {
-  // The first buildable random 4 x 4 structure (seed 7) on which neither Alg. 1 nor the
-  // farthest-first greedy finds a map: the solver's map then comes from exact's last phase.
-  Random random(7);
-  std::optional<Structure> stuck;
-  for (int round = 0; round < 20000 && !stuck; ++round) {
-    Structure s = random_structure(random, 4, 4, round % 2 == 0 ? 0 : 6);
-    if (!brute_force_map(s)) continue;
-    if (bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::breadth_first).map) continue;
-    if (bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::farthest_from_start).map) continue;
-    stuck = std::move(s);
-  }
-  REQUIRE(stuck);
-  INFO(format_structure(*stuck));
-  const CompileResult chosen = run_compiler(compiler("exact"), *stuck);
+  // A buildable 4 x 4 structure on which neither Alg. 1 nor the farthest-first greedy finds a
+  // map (the first of random_structure(Random(7), 4, 4, ...) with that property): the solver's
+  // map then comes from exact's last phase.
+  const Structure stuck = parse_structure("2E 1  2  2\n"
+                                          "3  3  2  3\n"
+                                          "3  1S 3  2\n"
+                                          "2  2  1  1\n",
+                                          "test");
+  REQUIRE(brute_force_map(stuck));
+  REQUIRE_FALSE(bfd::greedy_disassembly(stuck, {}, bfd::GreedyPolicy::breadth_first).map);
+  REQUIRE_FALSE(bfd::greedy_disassembly(stuck, {}, bfd::GreedyPolicy::farthest_from_start).map);
+  const CompileResult chosen = run_compiler(compiler("exact"), stuck);
   REQUIRE(chosen.status == CompileStatus::map);
-  CHECK(validate_map(*stuck, *chosen.map).valid());
+  CHECK(validate_map(stuck, *chosen.map).valid());
   CHECK(extra_value(chosen, "estimated_steps_sat") > 0);
   CHECK(extra_value(chosen, "estimated_steps_greedy") < 0);
   CompileOptions any;
   any.parameters["objective"] = "any";
-  const CompileResult first = run_compiler(compiler("exact"), *stuck, any);
+  const CompileResult first = run_compiler(compiler("exact"), stuck, any);
   REQUIRE(first.status == CompileStatus::map);
   CHECK(extra_value(first, "estimated_steps_sat") < 0);
 }

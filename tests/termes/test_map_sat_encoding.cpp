@@ -91,9 +91,16 @@ TEST_CASE("the face encoding accepts exactly the valid maps of a corner of the b
 
 TEST_CASE("the face encoding, every orientation of random small structures with holes and "
           "several exits", "[encoding]") {
+  // Every orientation of up to 14 edges, through the solver: under the sanitizers, which make
+  // CaDiCaL about six times slower, the first 160 structures only.
+#ifdef __SANITIZE_ADDRESS__
+  constexpr int rounds = 160, at_least_exact = 40, at_least_buildable = 4;
+#else
+  constexpr int rounds = 400, at_least_exact = 100, at_least_buildable = 15;
+#endif
   Random random(31);
   int exact = 0, with_inner_role = 0, buildable = 0;
-  for (int round = 0; round < 400; ++round) {
+  for (int round = 0; round < rounds; ++round) {
     const auto rows = static_cast<std::uint32_t>(random.between(2, 4));
     const auto cols = static_cast<std::uint32_t>(random.between(2, 4));
     const Structure s = round % 2 == 0
@@ -111,9 +118,9 @@ TEST_CASE("the face encoding, every orientation of random small structures with 
     (encoding.roles_on_outer_face() ? exact : with_inner_role) += 1;
     buildable += any_valid;
   }
-  CHECK(exact > 100);
+  CHECK(exact > at_least_exact);
   CHECK(with_inner_role > 0);
-  CHECK(buildable > 15);
+  CHECK(buildable > at_least_buildable);
 }
 
 TEST_CASE("the face encoding with the start off the outer face: 3 x 3 with the start in the "
