@@ -364,6 +364,8 @@ std::vector<Literal> MapSatEncoding::cycle_cut(std::span<const Index> cycle) con
   clause.reserve(cycle.size());
   for (std::size_t i = 0; i < cycle.size(); ++i)
     clause.push_back(-points(cycle[i], cycle[(i + 1) % cycle.size()]));
+  for (const Index v : cycle)
+    if (const Literal a = absent(v); a != 0) clause.push_back(a);
   return clause;
 }
 

@@ -150,15 +150,14 @@ class RepairFormula {
       }
     // Removable locations (candidate 0, last): the encoding's clauses hold only where the
     // locations they concern remain.
-    absent_.assign(structure.cell_count(), 0);
+    std::vector<Literal> absent(structure.cell_count(), 0);
     bool removable = false;
     for (Index v = 0; v < structure.cell_count(); ++v)
       if (candidates_[v].size() > 1 && candidates_[v].back() == 0) {
-        absent_[v] = height_literal(v, candidates_[v].size() - 1);
+        absent[v] = height_literal(v, candidates_[v].size() - 1);
         removable = true;
       }
-    if (removable) encoding_.guard_by_presence(absent_, next_variable_);
-    else std::vector<Literal>().swap(absent_);
+    if (removable) encoding_.guard_by_presence(std::move(absent), next_variable_);
     written_ = encoding_.write(*solver_, &clock) && write_height_choices(clock) &&
                write_traversable_ways(clock);
     if (!written_) return;
@@ -180,30 +179,6 @@ class RepairFormula {
   }
   int variable_count() const { return next_variable_ - 1; }
   std::uint64_t clause_count() const { return encoding_.clause_count() + extra_clauses_; }
-
-  // Whether some location may be removed: faces may then merge, and cycles must be cut lazily.
-  bool may_remove() const { return !absent_.empty(); }
-  // The cut excluding a directed cycle of the model: one of its edges points the other way, or
-  // one of its locations is removed.
-  std::vector<Literal> cycle_cut(std::span<const Index> cycle) const {
-    std::vector<Literal> cut = encoding_.cycle_cut(cycle);
-    if (may_remove())
-      for (const Index v : cycle)
-        if (absent_[v] != 0) cut.push_back(absent_[v]);
-    return cut;
-  }
-  // The model's map of the repaired structure (the edges between the locations that remain).
-  Map map_of(const Structure& repaired) const {
-    Map map(repaired);
-    const LocationEdges& edges = encoding_.edges();
-    for (LocationEdges::Id e = 0; e < edges.count(); ++e) {
-      const Index a = edges.first(e), b = edges.second(e);
-      if (!repaired.is_location(a) || !repaired.is_location(b)) continue;
-      if (solver_->value(static_cast<Literal>(e) + 1)) map.set_edge(a, b);
-      else map.set_edge(b, a);
-    }
-    return map;
-  }
 
   // The chosen height of v in the solver's model.
   Height chosen_height(Index v) const {
@@ -331,7 +306,7 @@ class RepairFormula {
               incoming ? traversable_and_points(e, u, v) : traversable_and_points(e, v, u);
           if (l != 0) clause.push_back(l);
         }
-        if (may_remove() && absent_[v] != 0) clause.push_back(absent_[v]);  // unless removed
+        if (const Literal a = encoding_.absent(v); a != 0) clause.push_back(a);  // unless removed
         add(clause);  // empty: no candidates give v a way in (out), and no repair exists
       }
     }
@@ -355,7 +330,6 @@ class RepairFormula {
   std::vector<Literal> edge_literal_;        // per edge: never, always, a variable or unset
   std::vector<Literal> dart_literal_;        // per dart: "traversable and points this way", or 0
   std::vector<Literal> unchanged_;
-  std::vector<Literal> absent_;  // per cell: "removed" (0: never), or empty if none may be
   std::uint64_t extra_clauses_ = 0;
   bool written_ = false;
 };
@@ -553,10 +527,12 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     Structure repaired = structure;
     for (Index v = 0; v < structure.cell_count(); ++v)
       if (candidates[v].size() > 1) repaired.set_height(v, formula->chosen_height(v));
-    Map map = formula->map_of(repaired);
-    if (formula->may_remove() || !formula->encoding().roles_on_outer_face())
+    // Faces merged around removed locations have no cycle clauses: check every model then.
+    const MapSatEncoding& encoding = formula->encoding();
+    Map map = encoding.decode(repaired, [&](Literal l) { return solver.value(l); });
+    if (encoding.guarded() || !encoding.roles_on_outer_face())
       if (const auto cycle = find_directed_cycle(repaired, map)) {
-        cuts.push_back(formula->cycle_cut(*cycle));
+        cuts.push_back(encoding.cycle_cut(*cycle));
         solver.add_clause(cuts.back());
         continue;
       }

@@ -19,6 +19,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "termes/compiler.hpp"
@@ -98,6 +99,9 @@ class MapSatEncoding {
   // the caller must cut their cycles lazily. Call before write(); not with traversable_ways,
   // which would count edges to absent neighbours.
   void guard_by_presence(std::vector<Literal> absent, int& next_variable);
+  // Whether guard_by_presence was called, and the absence literal of v (0: always present).
+  bool guarded() const { return !absent_.empty(); }
+  Literal absent(Index v) const { return absent_.empty() ? 0 : absent_[v]; }
 
   // The literal "the edge between neighbours a and b points from a to b".
   Literal points(Index from, Index to) const;
@@ -113,16 +117,24 @@ class MapSatEncoding {
   // south).
   template <typename Value>
   Map decode(Value&& value) const {
-    Map map(structure_);
+    return decode(structure_, std::forward<Value>(value));
+  }
+  // The same for `remaining`, the structure with some guarded locations absent (same grid): the
+  // edges between the locations that remain.
+  template <typename Value>
+  Map decode(const Structure& remaining, Value&& value) const {
+    Map map(remaining);
     for (LocationEdges::Id e = 0; e < edges_.count(); ++e) {
       const Index a = edges_.first(e), b = edges_.second(e);
+      if (!remaining.is_location(a) || !remaining.is_location(b)) continue;
       if (value(static_cast<int>(e) + 1)) map.set_edge(a, b);
       else map.set_edge(b, a);
     }
     return map;
   }
   // The clause excluding a directed cycle (locations in the order of its edges): one of its
-  // edges points the other way. Sound in every encoding: no valid map has a cycle.
+  // edges points the other way, or (with guard_by_presence) one of its locations is absent.
+  // Sound in every encoding: no valid map has a cycle.
   std::vector<Literal> cycle_cut(std::span<const Index> cycle) const;
 
  private:
