@@ -26,9 +26,9 @@
 
 #include "bfd/disassembly.hpp"
 #include "bfd/registry.hpp"
-#include "termes/compiler.hpp"
-#include "termes/generators.hpp"
-#include "termes/validator.hpp"
+#include "termes/compilers/compiler.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/model/validator.hpp"
 
 namespace {
 

@@ -24,13 +24,13 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "bfd/exact.hpp"
+#include "bfd/greedy.hpp"
 #include "bfd/registry.hpp"
 #include "bfd/removal_search.hpp"
-#include "termes/certificates.hpp"
-#include "termes/generators.hpp"
-#include "termes/random.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/compilers/exact/certificates.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/model/random.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

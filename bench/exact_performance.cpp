@@ -13,7 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bfd/registry.hpp"
-#include "termes/generators.hpp"
+#include "termes/generators/generators.hpp"
 
 using namespace termes;
 

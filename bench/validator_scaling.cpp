@@ -10,10 +10,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "termes/compiler.hpp"
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/validator.hpp"
+#include "termes/compilers/compiler.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/model/validator.hpp"
 
 namespace {
 

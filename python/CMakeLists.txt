@@ -20,7 +20,7 @@ set_target_properties(termes_python PROPERTIES
   OUTPUT_NAME _termes
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/termes)
 target_compile_definitions(termes_python PRIVATE TERMES_VERSION="${PROJECT_VERSION}")
-target_link_libraries(termes_python PRIVATE termes_bfd termes_core Threads::Threads termes_warnings)
+target_link_libraries(termes_python PRIVATE termes_libraries Threads::Threads termes_warnings)
 # The static libraries' symbols stay inside the module instead of being exported from it.
 target_link_options(termes_python PRIVATE -Wl,--exclude-libs,ALL)
 

@@ -27,7 +27,7 @@
 #include "scaling/isolated_run.hpp"
 #include "scaling/ladder.hpp"
 #include "scaling/statistics.hpp"
-#include "termes/input_error.hpp"
+#include "termes/model/input_error.hpp"
 #include "test_compilers.hpp"
 
 namespace termes::bench_cli {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "termes/compiler.hpp"
+#include "termes/compilers/compiler.hpp"
 
 namespace termes::bench_cli {
 

@@ -10,8 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "front_end.hpp"
-#include "termes/compiler.hpp"
-#include "termes/structure.hpp"
+#include "termes/compilers/compiler.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::cli {
 

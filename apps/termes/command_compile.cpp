@@ -9,13 +9,13 @@
 #include "bfd/registry.hpp"
 #include "command.hpp"
 #include "front_end.hpp"
-#include "termes/input_error.hpp"
-#include "termes/map_csp.hpp"
-#include "termes/map_json.hpp"
-#include "termes/render.hpp"
-#include "termes/construction_quality.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/compilers/csp_models/map_csp.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/render.hpp"
+#include "termes/construction/construction_quality.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 namespace termes::cli {
 

@@ -5,9 +5,9 @@
 
 #include "command.hpp"
 #include "front_end.hpp"
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/structure_format.hpp"
 
 namespace termes::cli {
 

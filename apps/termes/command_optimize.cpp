@@ -11,11 +11,11 @@
 #include "command.hpp"
 #include "input_deadline.hpp"
 #include "structure_and_map_input.hpp"
-#include "termes/input_error.hpp"
-#include "termes/optimization.hpp"
-#include "termes/probabilities.hpp"
-#include "termes/probability_heatmap.hpp"
-#include "termes/validator.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/construction/optimization.hpp"
+#include "termes/construction/probabilities.hpp"
+#include "termes/construction/probability_heatmap.hpp"
+#include "termes/model/validator.hpp"
 
 namespace termes::cli {
 

@@ -19,14 +19,14 @@
 #include "bfd/registry.hpp"
 #include "command.hpp"
 #include "front_end.hpp"
-#include "termes/construction_quality.hpp"
-#include "termes/input_error.hpp"
-#include "termes/map_json.hpp"
-#include "termes/render.hpp"
-#include "termes/render_iso.hpp"
-#include "termes/repair.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/construction/construction_quality.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/render.hpp"
+#include "termes/io/render_iso.hpp"
+#include "termes/repair/repair.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 namespace termes::cli {
 

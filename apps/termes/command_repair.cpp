@@ -15,10 +15,10 @@
 #include "command.hpp"
 #include "front_end.hpp"
 #include "input_deadline.hpp"
-#include "termes/input_error.hpp"
-#include "termes/map_json.hpp"
-#include "termes/repair.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/repair/repair.hpp"
+#include "termes/io/structure_format.hpp"
 
 namespace termes::cli {
 

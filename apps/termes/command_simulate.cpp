@@ -17,10 +17,10 @@
 #include "front_end.hpp"
 #include "input_deadline.hpp"
 #include "structure_and_map_input.hpp"
-#include "termes/probability_check.hpp"
-#include "termes/replay.hpp"
-#include "termes/simulation.hpp"
-#include "termes/validator.hpp"
+#include "termes/construction/probability_check.hpp"
+#include "termes/construction/replay.hpp"
+#include "termes/construction/simulation.hpp"
+#include "termes/model/validator.hpp"
 
 namespace termes::cli {
 

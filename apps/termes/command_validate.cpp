@@ -5,10 +5,10 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "termes/map_json.hpp"
-#include "termes/probability_check.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/construction/probability_check.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 namespace termes::cli {
 

@@ -15,8 +15,8 @@
 
 #include "command.hpp"
 #include "front_end.hpp"
-#include "termes/input_error.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/io/structure_format.hpp"
 
 namespace termes::cli {
 

@@ -1,6 +1,6 @@
 # Aggregates termes-bench CSV rows (compiler,family,size,locations,bricks,run,seed,status,
 # seconds,peak_rss_kb; concatenated files and repeated headers are fine) for bench/fig4/plot.gnuplot,
-# with the same definitions as termes-bench's own summary (bench/scaling/statistics.hpp):
+# with the same definitions as termes-bench's own summary (apps/termes-bench/scaling/statistics.hpp):
 # per size, mean locations over all runs; mean, min and max seconds over the finished runs
 # (map, unbuildable, undecided); a size is complete when every run finished; the slope is the
 # least-squares fit of log10(mean seconds) against log10(mean locations) over the complete sizes

@@ -1,4 +1,4 @@
-// How well the cheap construction-quality measures (termes/construction_quality.hpp) predict
+// How well the cheap construction-quality measures (termes/construction/construction_quality.hpp) predict
 // the simulator: for small structures of several families, every distinct map the registered
 // compilers return, with uniform and with optimised transition probabilities, the measures and
 // the simulated construction (5 robots). Writes one CSV row per (structure, map, probabilities)
@@ -19,12 +19,12 @@
 #include <fmt/format.h>
 
 #include "bfd/registry.hpp"
-#include "termes/construction_quality.hpp"
-#include "termes/generators.hpp"
-#include "termes/optimization.hpp"
-#include "termes/probabilities.hpp"
-#include "termes/simulation.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/construction/construction_quality.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/construction/optimization.hpp"
+#include "termes/construction/probabilities.hpp"
+#include "termes/construction/simulation.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 
 #include "bfd/registry.hpp"
-#include "termes/generators.hpp"
-#include "termes/repair.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/repair/repair.hpp"
 
 using namespace termes;
 

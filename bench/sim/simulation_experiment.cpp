@@ -17,14 +17,14 @@
 #include <fmt/format.h>
 
 #include "bfd/registry.hpp"
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/optimization.hpp"
-#include "termes/probabilities.hpp"
-#include "termes/probability_heatmap.hpp"
-#include "termes/simulation.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/construction/optimization.hpp"
+#include "termes/construction/probabilities.hpp"
+#include "termes/construction/probability_heatmap.hpp"
+#include "termes/construction/simulation.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 namespace fs = std::filesystem;
 using namespace termes;

@@ -8,7 +8,7 @@
 #include "bfd/disassembly.hpp"
 #include "bfd/planar.hpp"
 #include "bfd/rollback_disjoint_sets.hpp"
-#include "termes/random.hpp"
+#include "termes/model/random.hpp"
 
 namespace termes::bfd {
 

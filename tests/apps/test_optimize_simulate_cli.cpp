@@ -10,12 +10,12 @@
 #include <string>
 
 #include "support/run_program.hpp"
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/optimization.hpp"
-#include "termes/probabilities.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/construction/optimization.hpp"
+#include "termes/construction/probabilities.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 
 #include "bfd/registry.hpp"
 #include "support/run_program.hpp"
-#include "termes/map_json.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using termes::testing::run_program;
 using termes::testing::slurp;

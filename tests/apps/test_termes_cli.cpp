@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "support/run_program.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/io/structure_format.hpp"
 
 using termes::testing::run_program;
 using termes::testing::temporary_directory;

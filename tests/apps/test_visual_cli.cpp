@@ -10,9 +10,9 @@
 #include <string>
 
 #include "support/run_program.hpp"
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/structure_format.hpp"
 
 namespace {
 

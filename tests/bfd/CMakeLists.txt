@@ -1,5 +1,5 @@
 # Every test_*.cpp of this folder goes into one Catch2 executable.
 file(GLOB bfd_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 if(bfd_test_sources)
-  termes_add_test_executable(bfd_tests SOURCES ${bfd_test_sources} LIBRARIES termes_bfd)
+  termes_add_test_executable(bfd_tests SOURCES ${bfd_test_sources} LIBRARIES termes_libraries)
 endif()

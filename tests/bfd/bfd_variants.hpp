@@ -13,9 +13,9 @@
 #include "bfd/planar.hpp"
 #include "bfd/registry.hpp"
 #include "bfd/spanning_tree_bfd.hpp"
-#include "termes/random.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/model/random.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 namespace termes::bfd::testing {
 

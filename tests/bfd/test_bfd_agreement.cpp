@@ -8,8 +8,8 @@
 
 #include "bfd_variants.hpp"
 #include "support/random_structure.hpp"
-#include "termes/generators.hpp"
-#include "termes/random.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/model/random.hpp"
 
 using namespace termes;
 using namespace termes::bfd;

@@ -8,16 +8,16 @@
 #include <fmt/format.h>
 
 #include "bfd/disassembly.hpp"
-#include "bfd/exact.hpp"
+#include "bfd/greedy.hpp"
 #include "bfd/registry.hpp"
 #include "bfd/removal_search.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_structure.hpp"
-#include "termes/certificates.hpp"
-#include "termes/construction_quality.hpp"
-#include "termes/generators.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/compilers/exact/certificates.hpp"
+#include "termes/construction/construction_quality.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 using termes::testing::brute_force_map;

@@ -20,11 +20,11 @@
 
 #include "bfd/registry.hpp"
 #include "fuzz_support.hpp"
-#include "termes/compiler.hpp"
-#include "termes/map_csp.hpp"
-#include "termes/render.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/compilers/compiler.hpp"
+#include "termes/compilers/csp_models/map_csp.hpp"
+#include "termes/io/render.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 
@@ -67,7 +67,7 @@ std::optional<Structure> decode_structure(Bytes& bytes) {
 }
 
 // Two bytes choose the compiler parameters: each known parameter a value from its documented
-// list (sat_parameters() in termes/src/sat_compiler.cpp, acyclicity_check_names, the CSP
+// list (sat_parameters() in termes/src/compilers/exact/sat_compiler.cpp, acyclicity_check_names, the CSP
 // orderings), only for the compilers that take it.
 struct ParameterChoice {
   std::uint16_t bits = 0;

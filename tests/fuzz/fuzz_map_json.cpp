@@ -9,11 +9,11 @@
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "termes/map_json.hpp"
-#include "termes/probability_check.hpp"
-#include "termes/render.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/construction/probability_check.hpp"
+#include "termes/io/render.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 

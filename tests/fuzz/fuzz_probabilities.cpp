@@ -1,5 +1,5 @@
 // libFuzzer harness: transition probabilities (the "probabilities" field of termes-map/1 and
-// termes/probabilities.hpp, optimization.hpp, simulation.hpp).
+// termes/construction/probabilities.hpp, optimization.hpp, simulation.hpp).
 // The input is a map file. Whatever the reader accepts goes through what `termes optimize` and
 // `termes simulate` do with it: the transition graph (which refuses only maps whose traversable
 // edges have a cycle), the probabilities stored in the map, visiting probabilities, the
@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "termes/map_json.hpp"
-#include "termes/optimization.hpp"
-#include "termes/probabilities.hpp"
-#include "termes/simulation.hpp"
-#include "termes/validator.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/construction/optimization.hpp"
+#include "termes/construction/probabilities.hpp"
+#include "termes/construction/simulation.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "termes/render.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/io/render.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string_view>
 
-#include "termes/input_error.hpp"
+#include "termes/model/input_error.hpp"
 
 namespace termes::fuzz {
 

@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include "termes/map.hpp"
-#include "termes/structure.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/model/map.hpp"
+#include "termes/model/structure.hpp"
+#include "termes/io/structure_format.hpp"
 
 namespace termes::testing {
 

@@ -13,8 +13,8 @@
 #include <unordered_set>
 #include <vector>
 
-#include "termes/map.hpp"
-#include "termes/structure.hpp"
+#include "termes/model/map.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::testing {
 

@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "termes/random.hpp"
-#include "termes/structure.hpp"
+#include "termes/model/random.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::testing {
 

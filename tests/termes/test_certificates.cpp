@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include "support/brute_force.hpp"
-#include "termes/certificates.hpp"
-#include "termes/random.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/compilers/exact/certificates.hpp"
+#include "termes/model/random.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 using termes::testing::brute_force_map;

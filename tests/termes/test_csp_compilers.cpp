@@ -22,11 +22,11 @@
 #include "bfd/registry.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_structure.hpp"
-#include "termes/edge_csp.hpp"
-#include "termes/generators.hpp"
-#include "termes/location_csp.hpp"
-#include "termes/random.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/compilers/csp_models/edge_csp.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/compilers/csp_models/location_csp.hpp"
+#include "termes/model/random.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 using termes::testing::brute_force_map;

@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "termes/dynamic_topological_order.hpp"
-#include "termes/random.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/compilers/csp_models/dynamic_topological_order.hpp"
+#include "termes/model/random.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

@@ -7,11 +7,11 @@
 
 #include <catch2/catch.hpp>
 
-#include "termes/generators.hpp"
-#include "termes/input_error.hpp"
-#include "termes/map_json.hpp"
-#include "termes/random.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/model/random.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

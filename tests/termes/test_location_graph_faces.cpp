@@ -10,8 +10,8 @@
 #include <set>
 
 #include "support/random_structure.hpp"
-#include "termes/location_graph_faces.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/model/location_graph_faces.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

@@ -2,10 +2,10 @@
 #include <catch2/catch.hpp>
 
 #include "support/ascii_picture.hpp"
-#include "termes/generators.hpp"
-#include "termes/input_error.hpp"
-#include "termes/map_json.hpp"
-#include "termes/validator.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 

@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 
 #include "support/random_structure.hpp"
-#include "termes/map_sat_encoding.hpp"
-#include "termes/sat_solver.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/compilers/exact/map_sat_encoding.hpp"
+#include "termes/compilers/exact/sat_solver.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 

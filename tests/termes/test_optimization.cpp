@@ -4,10 +4,10 @@
 
 #include <stdexcept>
 
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/optimization.hpp"
-#include "termes/probabilities.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/construction/optimization.hpp"
+#include "termes/construction/probabilities.hpp"
 
 using namespace termes;
 

@@ -6,12 +6,12 @@
 #include <functional>
 #include <stdexcept>
 
-#include "termes/generators.hpp"
-#include "termes/probabilities.hpp"
-#include "termes/construction_quality.hpp"
-#include "termes/probability_check.hpp"
-#include "termes/random.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/construction/probabilities.hpp"
+#include "termes/construction/construction_quality.hpp"
+#include "termes/construction/probability_check.hpp"
+#include "termes/model/random.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

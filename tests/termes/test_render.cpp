@@ -7,10 +7,10 @@
 
 #include "support/ascii_picture.hpp"
 #include "support/text_search.hpp"
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/render.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/render.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 using termes::testing::count_occurrences;

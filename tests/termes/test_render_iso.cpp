@@ -1,4 +1,4 @@
-// Isometric pictures (termes/render_iso.hpp).
+// Isometric pictures (termes/io/render_iso.hpp).
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -7,9 +7,9 @@
 #include "support/ascii_picture.hpp"
 #include "support/text_search.hpp"
 #include "support/xml_check.hpp"
-#include "termes/generators.hpp"
-#include "termes/render_iso.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/render_iso.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 using termes::testing::count_occurrences;

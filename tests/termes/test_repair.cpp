@@ -7,10 +7,10 @@
 
 #include "bfd/registry.hpp"
 #include "support/random_structure.hpp"
-#include "termes/generators.hpp"
-#include "termes/repair.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/repair/repair.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 

@@ -1,4 +1,4 @@
-// The construction replay (termes/replay.hpp): the compact event record and the page.
+// The construction replay (termes/construction/replay.hpp): the compact event record and the page.
 #include <catch2/catch.hpp>
 
 #include <stdexcept>
@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "support/text_search.hpp"
-#include "termes/generators.hpp"
-#include "termes/replay.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/construction/replay.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 using termes::testing::count_occurrences;

@@ -11,12 +11,12 @@
 #include "bfd/registry.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_structure.hpp"
-#include "termes/certificates.hpp"
-#include "termes/dynamic_topological_order.hpp"
-#include "termes/generators.hpp"
-#include "termes/location_graph_faces.hpp"
-#include "termes/sat_compiler.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/compilers/exact/certificates.hpp"
+#include "termes/compilers/csp_models/dynamic_topological_order.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/model/location_graph_faces.hpp"
+#include "termes/compilers/exact/sat_compiler.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 using termes::testing::brute_force_map;

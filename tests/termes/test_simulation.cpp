@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "termes/generators.hpp"
-#include "termes/optimization.hpp"
-#include "termes/probabilities.hpp"
-#include "termes/simulation.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/construction/optimization.hpp"
+#include "termes/construction/probabilities.hpp"
+#include "termes/construction/simulation.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 

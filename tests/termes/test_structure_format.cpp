@@ -1,8 +1,8 @@
 // The structure text format (docs/formats.md, "Structures"): reading, writing, every error path.
 #include <catch2/catch.hpp>
 
-#include "termes/input_error.hpp"
-#include "termes/structure_format.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/io/structure_format.hpp"
 
 using namespace termes;
 

@@ -3,11 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include "support/ascii_picture.hpp"
-#include "termes/random.hpp"
-#include "termes/generators.hpp"
-#include "termes/map_json.hpp"
-#include "termes/structure_format.hpp"
-#include "termes/validator.hpp"
+#include "termes/model/random.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/structure_format.hpp"
+#include "termes/model/validator.hpp"
 
 using namespace termes;
 using termes::testing::parse_picture;

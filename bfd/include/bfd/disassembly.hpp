@@ -48,9 +48,9 @@
 #include <utility>
 #include <vector>
 
-#include "termes/compiler.hpp"
-#include "termes/map.hpp"
-#include "termes/structure.hpp"
+#include "termes/compilers/compiler.hpp"
+#include "termes/model/map.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::bfd {
 

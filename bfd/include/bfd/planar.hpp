@@ -11,7 +11,7 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include "bfd/disassembly.hpp"
-#include "termes/compiler.hpp"
+#include "termes/compilers/compiler.hpp"
 
 namespace termes::bfd {
 

@@ -1,10 +1,27 @@
-// Every compiler of the project, by the names of docs/compilers.md: the one registry that the CLI,
-// termes-bench and the tests use.
+// The registry of compilers by name, and its one instance with every compiler of the project
+// (by the names of docs/compilers.md): what the CLI, termes-bench, the Python module and the
+// tests use. It lives at the top of the libraries because it knows them all.
 #pragma once
 
-#include "termes/compiler.hpp"
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "termes/compilers/compiler.hpp"
 
 namespace termes {
+
+class CompilerRegistry {
+ public:
+  void add(std::unique_ptr<Compiler> compiler);
+  const Compiler* find(std::string_view name) const;  // nullptr if unknown
+  std::vector<const Compiler*> compilers() const;     // in registration order
+  std::vector<std::string> names() const;
+
+ private:
+  std::vector<std::unique_ptr<Compiler>> compilers_;
+};
 
 // The registry with all built-in compilers, `exact` first (the default of `termes compile`).
 const CompilerRegistry& builtin_compilers();

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "termes/compiler.hpp"
-#include "termes/structure.hpp"
+#include "termes/compilers/compiler.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::bfd {
 

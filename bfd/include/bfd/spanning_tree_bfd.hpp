@@ -9,7 +9,7 @@
 
 #include "bfd/disassembly.hpp"
 #include "bfd/unremoved_graph.hpp"
-#include "termes/compiler.hpp"
+#include "termes/compilers/compiler.hpp"
 
 namespace termes::bfd {
 

@@ -18,7 +18,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include "bfd/disassembly.hpp"
-#include "termes/structure.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::bfd {
 

@@ -1,7 +1,0 @@
-# bench/scaling/: the logic of termes-bench (issue 7) that does not print: size ladders, the
-# fig4 experiment, sharding, isolated runs (one child process per run), CSV rows, per-size
-# statistics and the log-log slope. apps/termes-bench/ is its command-line front end.
-file(GLOB termes_scaling_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(termes_scaling STATIC ${termes_scaling_sources})
-target_include_directories(termes_scaling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(termes_scaling PUBLIC termes_bfd PRIVATE termes_warnings)
