@@ -10,6 +10,7 @@
 #include <limits>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "bfd/registry.hpp"
 #include "command.hpp"

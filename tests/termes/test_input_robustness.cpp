@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "termes/generators/generators.hpp"
 #include "termes/model/input_error.hpp"

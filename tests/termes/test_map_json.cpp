@@ -1,5 +1,6 @@
 // The map JSON format termes-map/1 (docs/formats.md, "Maps"): round trips and every error path.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "support/ascii_picture.hpp"
 #include "termes/generators/generators.hpp"

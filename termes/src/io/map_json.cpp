@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "termes/model/input_error.hpp"
 
@@ -563,6 +564,14 @@ std::string format_map_json(const Structure& s, const Map& map, const nlohmann::
   text.reserve(s.cell_count() * (2 * 24 + 3) + 1024);
   emit_map_json(s, map, extra, [&](std::string_view chunk) { text.append(chunk); });
   return text;
+}
+
+void write_map_json(std::ostream& out, const Structure& s, const Map& map) {
+  write_map_json(out, s, map, nlohmann::json::object());
+}
+
+std::string format_map_json(const Structure& s, const Map& map) {
+  return format_map_json(s, map, nlohmann::json::object());
 }
 
 }  // namespace termes

@@ -17,10 +17,12 @@
 #include <string>
 
 #include "termes/model/map.hpp"
-#include "termes/construction/probabilities.hpp"
 #include "termes/model/structure.hpp"
 
 namespace termes {
+
+// probabilities.hpp (Eigen): only the callers that build one need it.
+class TransitionGraph;
 
 struct ConstructionQuality {
   double smallest_visiting = 0;     // min_i P_i over the locations

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "termes/model/map.hpp"
 #include "termes/model/structure.hpp"
@@ -32,10 +32,13 @@ void require_same_structure(const MapFile& map_file, const Structure& expected,
 
 // Writes `termes-map/1`: every directed edge (both directions for a conflicting one),
 // probabilities if the map has them, then the fields of `extra` (an object; e.g. compiler name
-// and statistics) which readers ignore.
+// and statistics) which readers ignore. The callers that pass `extra` include
+// <nlohmann/json.hpp>; the others need only this header.
+void write_map_json(std::ostream& out, const Structure& structure, const Map& map);
 void write_map_json(std::ostream& out, const Structure& structure, const Map& map,
-                    const nlohmann::json& extra = nlohmann::json::object());
+                    const nlohmann::json& extra);
+std::string format_map_json(const Structure& structure, const Map& map);
 std::string format_map_json(const Structure& structure, const Map& map,
-                            const nlohmann::json& extra = nlohmann::json::object());
+                            const nlohmann::json& extra);
 
 }  // namespace termes
