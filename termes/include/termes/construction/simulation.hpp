@@ -1,24 +1,9 @@
 // The multi-robot construction simulator of Sec. 8 (Deng, Hua, Napp, Petersen), with the
-// attachment rule of Werfel, Petersen, Nagpal 2014 (Science).
-//
-// Model. Every location starts empty (height 0). Robots wait outside; a robot enters at the start
-// carrying one brick, walks along map edges one location per step and leaves at an exit, then
-// re-enters. In one step every robot acts once, in a random order; an action is one of:
-//  - enter at the start, if no robot is on it or on a neighbouring location (spacing rule);
-//  - attach its brick at its location X, if it carries one and X may take a brick:
-//      X is below its target height, every map parent p of X is higher than X or finished, and
-//      every map child c of X is at X's current height or differs from X in target height by
-//      more than one (so the edge X->c stays traversable once X grows);
-//  - leave, at an exit (still carrying its brick: a wasted trip);
-//  - move to a child c of X chosen with the transition probabilities among the children with
-//    positive probability whose current height differs from X's by at most one; if c holds a
-//    robot or is next to another robot (spacing rule, see SpacingRule), it waits this step.
-// On a valid map the rule keeps every traversable map edge walkable and some location can always
-// take a brick, so construction finishes with probability 1; the simulator checks this instead of
-// assuming it, and reports a deadlock (a state from which no brick can ever be attached or no
-// robot can ever act) rather than looping forever.
-// Deterministic: the same structure, map, options and seed give the same result everywhere
-// (termes::Random, and IEEE double arithmetic in a fixed order for the weighted choices).
+// attachment rule of Werfel, Petersen, Nagpal 2014 (Science): robots enter at the start with a
+// brick, walk the map by its transition probabilities, attach where the rule allows and leave at
+// an exit. The rules, the spacing rule and deadlock detection: docs/simulation.md, "The
+// simulator". Deterministic: the same structure, map, options and seed give the same result
+// everywhere (termes::Random, IEEE double arithmetic in a fixed order).
 #pragma once
 
 #include <cstdint>
