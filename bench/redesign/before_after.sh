@@ -20,6 +20,8 @@ done
 "$new/$termes" generate random-buildable --size 30 --seed 2 --output "$work/random30.txt"
 "$new/$termes" compile "$work/random1000.txt" --compiler bfd-planar --output "$work/random1000.json" 2>/dev/null
 "$new/$termes" compile "$work/random30.txt" --output "$work/random30.json" 2>/dev/null
+"$new/$termes" generate random-buildable --size 12 --seed 2 --output "$work/random12.txt"
+"$new/$termes" compile "$work/random12.txt" --output "$work/random12.json" 2>/dev/null
 
 # name|command run inside a build folder ({} is the build folder)
 cases=(
@@ -34,7 +36,7 @@ cases=(
   "edge-csp random 30^2|{}/$termes compile $work/random30.txt --compiler edge-csp --output /dev/null"
   "location-csp random 30^2|{}/$termes compile $work/random30.txt --compiler location-csp --output /dev/null"
   "optimize random 30^2|{}/$termes optimize $work/random30.txt $work/random30.json --output /dev/null"
-  "simulate random 30^2, 20 runs|{}/$termes simulate $work/random30.txt $work/random30.json --runs 20"
+  "simulate random 12^2, 10 runs|{}/$termes simulate $work/random12.txt $work/random12.json --runs 10"
   "nqueens 12 all|{}/apps/csp-examples/csp-examples nqueens 12 --all"
 )
 
