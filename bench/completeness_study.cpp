@@ -76,7 +76,7 @@ void study(const Structure& s, Tally& tally) {
   if (!buildable)
     if (const auto c = find_unbuildability_certificate(s)) ++tally.certificate_kinds[to_string(c->kind)];
   CompileOptions quiet;
-  quiet.explanation_seconds = 0;
+  quiet.parameters.emplace("explain-seconds", "0");
   const CompileResult sat = run_compiler(*registry.find("sat"), s, quiet);
   if (sat.status == CompileStatus::undecided) ++tally.sat_undecided;
   else if (sat.status != exact.status) ++tally.sat_disagreements;

@@ -21,14 +21,22 @@
 
 namespace termes::front_end {
 
-// The exit statuses every program shares (docs/guide.md, "Exit statuses").
-inline constexpr int exit_ok = 0;
-inline constexpr int exit_negative_answer = 1;  // e.g. validate: the map is not valid
-inline constexpr int exit_bad_input = 2;        // bad input, usage, or a file that cannot be used
-inline constexpr int exit_internal_error = 3;   // a bug: please report it with the input
-inline constexpr int exit_unbuildable = 10;
-inline constexpr int exit_undecided = 11;       // a limit was reached (time, nodes, memory)
-inline constexpr int exit_out_of_memory = 12;   // the machine ran out of memory (no --memory-limit)
+// The exit statuses every program shares (docs/guide.md, "Exit statuses"): what every command
+// of termes, termes-bench and csp-examples returns.
+enum class ExitStatus : int {
+  ok = 0,
+  // A negative answer that is not an error: validate, an invalid map; simulate, a run that did
+  // not complete; csp-examples, no solution; termes-bench, a run that crashed.
+  negative_answer = 1,
+  bad_input = 2,        // bad input, usage, or a file that cannot be used
+  internal_error = 3,   // a bug: please report it with the input
+  unbuildable = 10,
+  undecided = 11,       // a limit was reached (time, nodes, memory)
+  out_of_memory = 12,   // the machine ran out of memory (no --memory-limit)
+};
+
+// The status as the process's exit code.
+constexpr int exit_code(ExitStatus status) { return static_cast<int>(status); }
 
 // The exit statuses as the last lines of every --help.
 inline constexpr const char* exit_status_help =
@@ -44,9 +52,9 @@ inline void set_common_flags(CLI::App& app, const std::string& program) {
   app.footer(exit_status_help);
 }
 
-// Parses the command line. Returns nothing to go on, or the exit status: 0 after --help or
-// --version (printed), 2 for a usage error (explained; an unknown subcommand by name).
-inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+// Parses the command line. Returns nothing to go on, or the exit status: ok after --help or
+// --version (printed), bad_input for a usage error (explained; an unknown subcommand by name).
+inline std::optional<ExitStatus> parse(CLI::App& app, int argc, char** argv) {
   if (!app.get_subcommands({}).empty() && argc >= 2 && argv[1][0] != '-') {
     const std::string word = argv[1];
     std::string known;
@@ -58,20 +66,23 @@ inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
     if (!found) {
       std::cerr << app.get_name() << ": unknown subcommand '" << word.substr(0, 40)
                 << "'; expected one of: " << known << "\nRun with --help for more information.\n";
-      return exit_bad_input;
+      return ExitStatus::bad_input;
     }
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    app.exit(e);
+    return ExitStatus::ok;
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    app.exit(e);
+    return ExitStatus::ok;
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    app.exit(e);
+    return ExitStatus::ok;
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return exit_bad_input;
+    return ExitStatus::bad_input;
   }
   return std::nullopt;
 }
@@ -118,35 +129,36 @@ inline CLI::Validator non_negative_number() {
       "NUMBER>=0");
 }
 
-// Runs the program's work and maps what escapes it: bad input (std::invalid_argument, or any
-// exception whose what() already says "FILE:LINE:COL: ...", e.g. termes::InputError, which the
-// caller lists in `InputErrors`) exits 2; everything else is an internal error, exit 1.
+// Runs the program's work (returning an ExitStatus) and maps what escapes it: bad input
+// (std::invalid_argument, or any exception whose what() already says "FILE:LINE:COL: ...", e.g.
+// termes::InputError, which the caller lists in `InputErrors`) exits 2; out of memory 12;
+// everything else is an internal error, exit 3. Returns the process's exit code.
 template <typename... InputErrors, typename Work>
 int run(const char* program, Work&& work) {
   try {
-    return work();
+    return exit_code(work());
   } catch (const std::invalid_argument& e) {
     std::fflush(stdout);
     std::cerr << program << ": " << e.what() << '\n';
-    return exit_bad_input;
+    return exit_code(ExitStatus::bad_input);
   } catch (const std::bad_alloc&) {
     std::fflush(stdout);
     std::cerr << program << ": out of memory (exit status 12); a smaller structure, or a "
               << "--memory-limit where the command has one, turns this into 'undecided'\n";
-    return exit_out_of_memory;
+    return exit_code(ExitStatus::out_of_memory);
   } catch (const std::ios_base::failure& e) {
     std::fflush(stdout);
     std::cerr << program << ": " << e.what() << '\n';
-    return exit_bad_input;
+    return exit_code(ExitStatus::bad_input);
   } catch (const std::exception& e) {
     std::fflush(stdout);
     if ((... || (dynamic_cast<const InputErrors*>(&e) != nullptr))) {
       std::cerr << e.what() << '\n';
-      return exit_bad_input;
+      return exit_code(ExitStatus::bad_input);
     }
     std::cerr << program << ": internal error (a bug; please report it with the input): "
               << e.what() << '\n';
-    return exit_internal_error;
+    return exit_code(ExitStatus::internal_error);
   }
 }
 

@@ -26,6 +26,8 @@
 
 namespace {
 
+using termes::front_end::ExitStatus;
+
 // The search options every subcommand offers.
 struct SearchArguments {
   bool all = false;
@@ -121,8 +123,8 @@ csp::SolveOptions to_solve_options(const SearchArguments& arguments) {
 // Returns the exit status: 0 a solution was found (or, with --all, the search ended), 1 no
 // solution exists, 11 a limit stopped the search first.
 template <class PrintSolution>
-int solve_and_report(csp::Model& model, const SearchArguments& arguments,
-                     PrintSolution print) {
+ExitStatus solve_and_report(csp::Model& model, const SearchArguments& arguments,
+                            PrintSolution print) {
   csp::SolveOptions options = to_solve_options(arguments);
   bool printed_one = false;
   options.on_solution = [&](const csp::DomainView& solution) {
@@ -148,14 +150,14 @@ int solve_and_report(csp::Model& model, const SearchArguments& arguments,
              s.failures, s.seconds);
   switch (result.status) {
     case csp::SearchStatus::solution_limit:
-    case csp::SearchStatus::stopped_by_callback: return termes::front_end::exit_ok;
+    case csp::SearchStatus::stopped_by_callback: return ExitStatus::ok;
     case csp::SearchStatus::exhausted:
-      return s.solutions > 0 ? termes::front_end::exit_ok : termes::front_end::exit_negative_answer;
+      return s.solutions > 0 ? ExitStatus::ok : ExitStatus::negative_answer;
     case csp::SearchStatus::node_limit:
     case csp::SearchStatus::time_limit:
-    case csp::SearchStatus::cancelled: return termes::front_end::exit_undecided;
+    case csp::SearchStatus::cancelled: return ExitStatus::undecided;
   }
-  return termes::front_end::exit_internal_error;
+  return ExitStatus::internal_error;
 }
 
 std::string read_input(const std::string& path) {
@@ -173,7 +175,7 @@ std::string read_input(const std::string& path) {
   return text.str();
 }
 
-int run_nqueens(int n, const SearchArguments& arguments) {
+ExitStatus run_nqueens(int n, const SearchArguments& arguments) {
   csp::Model model = csp_examples::make_queens_model(n);
   if (!arguments.quiet) fmt::print("nqueens: n={} variables={} binary_constraints={}\n", n, model.variable_count(),
              model.binary_constraints().size());
@@ -186,7 +188,8 @@ int run_nqueens(int n, const SearchArguments& arguments) {
   });
 }
 
-int run_colouring(const std::string& graph_name, int colours, const SearchArguments& arguments) {
+ExitStatus run_colouring(const std::string& graph_name, int colours,
+                         const SearchArguments& arguments) {
   csp_examples::Graph graph;
   if (graph_name == "australia") {
     graph = csp_examples::australia_graph();
@@ -207,8 +210,8 @@ int run_colouring(const std::string& graph_name, int colours, const SearchArgume
   });
 }
 
-int run_sudoku(const std::string& file, const std::string& bundled,
-                const SearchArguments& arguments) {
+ExitStatus run_sudoku(const std::string& file, const std::string& bundled,
+                      const SearchArguments& arguments) {
   std::string text;
   std::string source = file;
   if (file.empty()) {
@@ -283,11 +286,12 @@ int main(int argc, char** argv) {
       ->default_str("wikipedia");
   add_search_options(*sudoku, sudoku_arguments);
 
-  if (const auto status = termes::front_end::parse(app, argc, argv)) return *status;
+  if (const auto status = termes::front_end::parse(app, argc, argv))
+    return termes::front_end::exit_code(*status);
   return termes::front_end::run("csp-examples", [&] {
     if (nqueens->parsed()) return run_nqueens(queens, queens_arguments);
     if (colouring->parsed()) return run_colouring(graph, colours, colouring_arguments);
     if (sudoku->parsed()) return run_sudoku(sudoku_file, bundled, sudoku_arguments);
-    return termes::front_end::exit_bad_input;
+    return ExitStatus::bad_input;
   });
 }

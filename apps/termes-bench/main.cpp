@@ -22,6 +22,7 @@
 
 #include "bfd/registry.hpp"
 #include "progress_display.hpp"
+#include "progress_line.hpp"
 #include "scaling/csv.hpp"
 #include "scaling/experiment.hpp"
 #include "scaling/isolated_run.hpp"
@@ -34,10 +35,10 @@ namespace termes::bench_cli {
 
 namespace {
 
-// Exit statuses: 0 every run recorded; 1 some run crashed (all others are still recorded) or
-// the bench itself failed; 2 bad usage or input.
-constexpr int exit_ok = 0;
-constexpr int exit_some_run_crashed = 1;
+using front_end::ExitStatus;
+// Exit statuses: 0 every run recorded; 1 some run crashed (all others are still recorded), a
+// negative answer about the runs rather than an error of the bench; 2 bad usage or input.
+constexpr ExitStatus exit_some_run_crashed = ExitStatus::negative_answer;
 
 struct BenchOptions {
   std::vector<std::string> compilers;
@@ -126,7 +127,7 @@ std::FILE* summary_stream(const BenchOptions& options) {
   return options.csv_path.empty() ? stderr : stdout;
 }
 
-int summarize_files(const BenchOptions& options) {
+ExitStatus summarize_files(const BenchOptions& options) {
   std::vector<scaling::RunRecord> records;
   for (const std::string& path : options.summarize_paths) {
     std::ifstream in(path, std::ios::binary);
@@ -136,7 +137,7 @@ int summarize_files(const BenchOptions& options) {
                    std::make_move_iterator(more.end()));
   }
   std::fputs(scaling::format_summary(records, options.fit_min_locations).c_str(), stdout);
-  return exit_ok;
+  return ExitStatus::ok;
 }
 
 // The series this invocation runs, from the experiment preset (if any) and explicit options.
@@ -218,7 +219,7 @@ std::string unfinished_note(const scaling::Series& series, const scaling::RunRec
                      skipped.empty() ? "" : "; skipping " + skipped);
 }
 
-int run_bench(const BenchOptions& options, const std::vector<scaling::Series>& plan) {
+ExitStatus run_bench(const BenchOptions& options, const std::vector<scaling::Series>& plan) {
   std::ofstream csv_file;
   if (!options.csv_path.empty()) {
     csv_file.open(options.csv_path, std::ios::binary | std::ios::trunc);
@@ -228,7 +229,7 @@ int run_bench(const BenchOptions& options, const std::vector<scaling::Series>& p
   csv << scaling::csv_header << '\n' << std::flush;
 
   const auto& settings = options.settings;
-  ProgressDisplay progress(!options.quiet && isatty(STDERR_FILENO) != 0,
+  ProgressDisplay progress(!options.quiet && front_end::stderr_is_terminal(),
                            planned_run_count(plan, settings.runs));
   std::vector<scaling::RunRecord> records;
   std::size_t run_number = 0;
@@ -274,7 +275,7 @@ int run_bench(const BenchOptions& options, const std::vector<scaling::Series>& p
   }
   std::fputs(scaling::format_summary(records, options.fit_min_locations).c_str(),
              summary_stream(options));
-  return some_run_crashed ? exit_some_run_crashed : exit_ok;
+  return some_run_crashed ? exit_some_run_crashed : ExitStatus::ok;
 }
 
 void add_options(CLI::App& app, BenchOptions& options) {
@@ -372,7 +373,7 @@ void check_combinations(const BenchOptions& options) {
     throw std::invalid_argument("--quick needs --experiment fig4");
 }
 
-int run(const BenchOptions& options, const CLI::App& app) {
+ExitStatus run(const BenchOptions& options, const CLI::App& app) {
   check_combinations(options);
   if (!options.summarize_paths.empty()) return summarize_files(options);
   BenchOptions effective = options;
@@ -387,7 +388,7 @@ int run(const BenchOptions& options, const CLI::App& app) {
   const auto plan = plan_series(effective, app, available);
   if (options.dry_run) {
     print_plan(plan, effective);
-    return exit_ok;
+    return ExitStatus::ok;
   }
   return run_bench(effective, plan);
 }
@@ -403,7 +404,8 @@ int main(int argc, char** argv) {
   termes::front_end::set_common_flags(app, "termes-bench");
   BenchOptions options;
   add_options(app, options);
-  if (const auto status = termes::front_end::parse(app, argc, argv)) return *status;
+  if (const auto status = termes::front_end::parse(app, argc, argv))
+    return termes::front_end::exit_code(*status);
   return termes::front_end::run<termes::InputError>("termes-bench",
                                                     [&] { return run(options, app); });
 }

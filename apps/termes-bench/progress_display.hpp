@@ -1,12 +1,13 @@
-// The one-line progress display of termes-bench on a terminal: which run of how many, compiler,
-// family, size, run number, what the run is doing and for how long, and the bench's elapsed time.
-// Silent when standard error is not a terminal (logs and cluster jobs stay clean).
+// What termes-bench shows on its progress line (front_end::ProgressLine): which run of how
+// many, compiler, family, size, run number, what the run is doing and for how long, and the
+// bench's elapsed time.
 #pragma once
 
 #include <chrono>
 #include <cstddef>
 #include <string>
 
+#include "progress_line.hpp"
 #include "scaling/isolated_run.hpp"
 
 namespace termes::bench_cli {
@@ -25,7 +26,7 @@ class ProgressDisplay {
   void clear();
 
  private:
-  bool enabled_;
+  front_end::ProgressLine line_;
   std::size_t planned_runs_;
   std::string current_;
   std::chrono::steady_clock::time_point bench_started_;

@@ -12,7 +12,7 @@
 namespace termes::cli {
 
 namespace {
-struct GenerateOptions {
+struct GenerateCommand {
   std::string family;
   std::uint32_t size = 0;
   std::uint64_t seed = 1;
@@ -24,8 +24,38 @@ struct GenerateOptions {
 };
 }  // namespace
 
+ExitStatus run_generate(const GenerateCommand& command) {
+  const Family family = *family_from_string(command.family);
+  const GeneratedStructure generated =
+      generate(family, {command.size, command.seed, command.max_height,
+                        command.holes, command.exits});
+  std::string text = "# " + std::string(to_string(family)) + " size " +
+                     std::to_string(command.size) + " seed " +
+                     std::to_string(command.seed);
+  if (family == Family::terrain)
+    text += fmt::format(" max-height {} holes {} exits {}", command.max_height,
+                        command.holes, command.exits);
+  text += "\n";
+  if (!generated.unbuildable_reason.empty())
+    text += "# unbuildable: " + generated.unbuildable_reason + "\n";
+  text += format_structure(generated.structure);
+  write_output(command.output, text);
+  if (!command.witness_output.empty()) {
+    if (!generated.witness)
+      throw std::invalid_argument(
+          "--witness: the family " + command.family +
+          (family == Family::terrain
+               ? " comes without a map (compile it to find one, if one exists)"
+               : " is unbuildable and has no map"));
+    write_output(command.witness_output,
+                 format_map_json(generated.structure, *generated.witness,
+                                 {{"generator", command.family}}));
+  }
+  return ExitStatus::ok;
+}
+
 Command add_generate_command(CLI::App& parent) {
-  auto options = std::make_shared<GenerateOptions>();
+  auto options = std::make_shared<GenerateCommand>();
   CLI::App* app = parent.add_subcommand(
       "generate",
       "Write a structure of one of the families of the paper's Fig. 4, or terrain with holes and cliffs");
@@ -50,35 +80,7 @@ Command add_generate_command(CLI::App& parent) {
   app->add_option("--output", options->output, "write the structure here instead of stdout");
   app->add_option("--witness", options->witness_output,
                   "buildable families: also write the map that proves it (JSON) to this file");
-  return {app, [options] {
-            const Family family = *family_from_string(options->family);
-            const GeneratedStructure generated =
-                generate(family, {options->size, options->seed, options->max_height,
-                                  options->holes, options->exits});
-            std::string text = "# " + std::string(to_string(family)) + " size " +
-                               std::to_string(options->size) + " seed " +
-                               std::to_string(options->seed);
-            if (family == Family::terrain)
-              text += fmt::format(" max-height {} holes {} exits {}", options->max_height,
-                                  options->holes, options->exits);
-            text += "\n";
-            if (!generated.unbuildable_reason.empty())
-              text += "# unbuildable: " + generated.unbuildable_reason + "\n";
-            text += format_structure(generated.structure);
-            write_output(options->output, text);
-            if (!options->witness_output.empty()) {
-              if (!generated.witness)
-                throw std::invalid_argument(
-                    "--witness: the family " + options->family +
-                    (family == Family::terrain
-                         ? " comes without a map (compile it to find one, if one exists)"
-                         : " is unbuildable and has no map"));
-              write_output(options->witness_output,
-                           format_map_json(generated.structure, *generated.witness,
-                                           {{"generator", options->family}}));
-            }
-            return exit_ok;
-          }};
+  return {app, [options] { return run_generate(*options); }};
 }
 
 }  // namespace termes::cli

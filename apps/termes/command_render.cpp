@@ -31,7 +31,7 @@
 namespace termes::cli {
 
 namespace {
-struct RenderCommandOptions {
+struct RenderCommand {
   std::string structure_path;
   std::string map_path;
   std::string compiler;
@@ -83,8 +83,101 @@ void write_png(const std::string& path, const std::string& svg) {
 }
 }  // namespace
 
+ExitStatus run_render(const RenderCommand& command) {
+  const auto started = std::chrono::steady_clock::now();
+  check_output_path(command.output);
+  const bool png = names_png(command.output);
+  if (png && command.format == "ascii")
+    throw InputError(command.output, 0, 0,
+                     "a .png output needs --format svg or --format iso; ASCII is text");
+  if (command.compiler.empty() && (command.time_limit > 0 || command.memory_limit_mb > 0))
+    throw std::invalid_argument("--time-limit and --memory-limit apply to --compiler");
+  const Structure structure = read_structure(command.structure_path, command.input, command.quiet);
+  // Drawing the structure takes about as long as reading it did (0.25 s against 0.3 s
+  // at 10^6 locations): the compiler's limit keeps that back.
+  const double reading_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::optional<MapFile> map_file;
+  RenderOptions render;
+  if (!command.map_path.empty()) {
+    map_file = read_map_file(command.map_path);
+    require_same_structure(*map_file, structure, command.map_path);
+    render.map = &map_file->map;
+  }
+  if (!command.changes_from.empty()) {
+    const Structure original = read_structure(command.changes_from, command.input, command.quiet);
+    if (original.rows() != structure.rows() || original.cols() != structure.cols())
+      throw InputError(command.changes_from, 1, 1, fmt::format(
+          "has {} x {} cells, but {} has {} x {}: --changes-from needs the same grid",
+          original.rows(), original.cols(), command.structure_path, structure.rows(),
+          structure.cols()));
+    const std::vector<HeightChange> changes = height_changes(original, structure);
+    constexpr std::size_t listed = 10;
+    render.title = fmt::format("{} change{} from {}", changes.size(),
+                               changes.size() == 1 ? "" : "s", command.changes_from);
+    for (std::size_t k = 0; k < changes.size(); ++k) {
+      render.highlighted.push_back(changes[k].location);
+      if (k < listed) render.title += (k ? ", " : ": ") + describe(structure, changes[k]);
+    }
+    if (changes.size() > listed)
+      render.title += fmt::format(" and {} more", changes.size() - listed);
+    render.highlight_meaning = "locations changed from " + command.changes_from;
+  }
+  if (command.format == "svg")
+    warn_if_large_svg(structure, render.map || !command.compiler.empty(),
+                      command.quiet);
+  std::optional<CompileResult> compiled;
+  if (!command.compiler.empty()) {
+    CompileOptions compile;
+    if (command.time_limit > 0)
+      compile.time_limit_seconds = std::max(
+          1e-3, command.time_limit - reading_seconds -
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                  started)
+                        .count());
+    compile.memory_limit_kb = command.memory_limit_mb * 1024;
+    limit_address_space(command.memory_limit_mb);
+    compiled = run_compiler(*builtin_compilers().find(command.compiler), structure,
+                            compile);
+    if (compiled->map) render.map = &*compiled->map;
+    render.highlighted = compiled->highlighted;
+    render.highlight_meaning = highlight_meaning(*compiled);
+    if (!command.quiet) {
+      std::cerr << command.compiler << ": " << to_string(compiled->status) << '\n';
+      if (!compiled->reason.empty()) std::cerr << compiled->reason << '\n';
+    }
+  }
+  if (command.format == "iso" && render.map && !iso_layout(structure).arrows &&
+      !command.quiet)
+    std::cerr << fmt::format(
+        "note: the map's arrows are left out of the isometric picture: the top faces "
+        "are only {} pixels wide at {} x {}; --format svg draws them\n",
+        iso_layout(structure).tile_width, structure.rows(), structure.cols());
+  const std::string picture = command.format == "svg"   ? render_svg(structure, render)
+                              : command.format == "iso" ? render_iso_svg(structure, render)
+                                                         : render_ascii(structure, render);
+  if (png)
+    write_png(command.output, picture);
+  else
+    write_output(command.output, picture);
+  if (render.map) {
+    const ValidationReport report = validate_map(structure, *render.map);
+    if (!command.quiet) {
+      std::cerr << "validation: " << report.summary() << '\n';
+      for (const std::string& line : report.lines(5)) std::cerr << "  " << line << '\n';
+      if (report.valid())
+        std::cerr << describe(assess_construction(structure, *render.map), structure)
+                  << '\n';
+    }
+    if (!report.valid()) return ExitStatus::negative_answer;
+  }
+  if (compiled && compiled->status == CompileStatus::unbuildable) return ExitStatus::unbuildable;
+  if (compiled && compiled->status == CompileStatus::undecided) return ExitStatus::undecided;
+  return ExitStatus::ok;
+}
+
 Command add_render_command(CLI::App& parent) {
-  auto options = std::make_shared<RenderCommandOptions>();
+  auto options = std::make_shared<RenderCommand>();
   CLI::App* app = parent.add_subcommand(
       "render",
       "Draw a structure, and its map if given, as ASCII art, SVG, or an isometric 3-D SVG "
@@ -125,99 +218,7 @@ Command add_render_command(CLI::App& parent) {
       "Exit status: 0 drawn (and, with a map, the map is valid; with --compiler, a map was "
       "found); 1 drawn, but the map is not valid; 10 drawn, and the compiler proved the "
       "structure unbuildable; 11 drawn, and the compiler was undecided; 2 bad input.");
-  return {app, [options] {
-            const auto started = std::chrono::steady_clock::now();
-            check_output_path(options->output);
-            const bool png = names_png(options->output);
-            if (png && options->format == "ascii")
-              throw InputError(options->output, 0, 0,
-                               "a .png output needs --format svg or --format iso; ASCII is text");
-            options->input.quiet = options->quiet;
-            if (options->compiler.empty() && (options->time_limit > 0 || options->memory_limit_mb > 0))
-              throw std::invalid_argument("--time-limit and --memory-limit apply to --compiler");
-            const Structure structure = read_structure(options->structure_path, options->input);
-            // Drawing the structure takes about as long as reading it did (0.25 s against 0.3 s
-            // at 10^6 locations): the compiler's limit keeps that back.
-            const double reading_seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            std::optional<MapFile> map_file;
-            RenderOptions render;
-            if (!options->map_path.empty()) {
-              map_file = read_map_file(options->map_path);
-              require_same_structure(*map_file, structure, options->map_path);
-              render.map = &map_file->map;
-            }
-            if (!options->changes_from.empty()) {
-              const Structure original = read_structure(options->changes_from, options->input);
-              if (original.rows() != structure.rows() || original.cols() != structure.cols())
-                throw InputError(options->changes_from, 1, 1, fmt::format(
-                    "has {} x {} cells, but {} has {} x {}: --changes-from needs the same grid",
-                    original.rows(), original.cols(), options->structure_path, structure.rows(),
-                    structure.cols()));
-              const std::vector<HeightChange> changes = height_changes(original, structure);
-              constexpr std::size_t listed = 10;
-              render.title = fmt::format("{} change{} from {}", changes.size(),
-                                         changes.size() == 1 ? "" : "s", options->changes_from);
-              for (std::size_t k = 0; k < changes.size(); ++k) {
-                render.highlighted.push_back(changes[k].location);
-                if (k < listed) render.title += (k ? ", " : ": ") + describe(structure, changes[k]);
-              }
-              if (changes.size() > listed)
-                render.title += fmt::format(" and {} more", changes.size() - listed);
-              render.highlight_meaning = "locations changed from " + options->changes_from;
-            }
-            if (options->format == "svg")
-              warn_if_large_svg(structure, render.map || !options->compiler.empty(),
-                                options->quiet);
-            std::optional<CompileResult> compiled;
-            if (!options->compiler.empty()) {
-              CompileOptions compile;
-              if (options->time_limit > 0)
-                compile.time_limit_seconds = std::max(
-                    1e-3, options->time_limit - reading_seconds -
-                              std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                            started)
-                                  .count());
-              compile.memory_limit_kb = options->memory_limit_mb * 1024;
-              limit_address_space(options->memory_limit_mb);
-              compiled = run_compiler(*builtin_compilers().find(options->compiler), structure,
-                                      compile);
-              if (compiled->map) render.map = &*compiled->map;
-              render.highlighted = compiled->highlighted;
-              render.highlight_meaning = highlight_meaning(*compiled);
-              if (!options->quiet) {
-                std::cerr << options->compiler << ": " << to_string(compiled->status) << '\n';
-                if (!compiled->reason.empty()) std::cerr << compiled->reason << '\n';
-              }
-            }
-            if (options->format == "iso" && render.map && !iso_layout(structure).arrows &&
-                !options->quiet)
-              std::cerr << fmt::format(
-                  "note: the map's arrows are left out of the isometric picture: the top faces "
-                  "are only {} pixels wide at {} x {}; --format svg draws them\n",
-                  iso_layout(structure).tile_width, structure.rows(), structure.cols());
-            const std::string picture = options->format == "svg"   ? render_svg(structure, render)
-                                        : options->format == "iso" ? render_iso_svg(structure, render)
-                                                                   : render_ascii(structure, render);
-            if (png)
-              write_png(options->output, picture);
-            else
-              write_output(options->output, picture);
-            if (render.map) {
-              const ValidationReport report = validate_map(structure, *render.map);
-              if (!options->quiet) {
-                std::cerr << "validation: " << report.summary() << '\n';
-                for (const std::string& line : report.lines(5)) std::cerr << "  " << line << '\n';
-                if (report.valid())
-                  std::cerr << describe(assess_construction(structure, *render.map), structure)
-                            << '\n';
-              }
-              if (!report.valid()) return exit_invalid_map;
-            }
-            if (compiled && compiled->status == CompileStatus::unbuildable) return exit_unbuildable;
-            if (compiled && compiled->status == CompileStatus::undecided) return exit_undecided;
-            return exit_ok;
-          }};
+  return {app, [options] { return run_render(*options); }};
 }
 
 }  // namespace termes::cli

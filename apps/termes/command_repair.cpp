@@ -24,7 +24,7 @@ namespace termes::cli {
 
 namespace {
 
-struct RepairCommandOptions {
+struct RepairCommand {
   std::string structure_path;
   std::uint64_t max_changes = 0;
   bool bounded = false;  // --max-changes given
@@ -99,8 +99,78 @@ HeightChangeDirection direction_from_name(const std::string& name) {
 
 }  // namespace
 
+ExitStatus run_repair(const RepairCommand& command) {
+  const auto started = std::chrono::steady_clock::now();
+  check_output_path(command.output);
+  check_output_path(command.map_path);
+  // The repair stops itself at the limit, except inside steps that do not look at the
+  // clock (reading, the faces of a large grid, freeing the solver): past the limit and
+  // a grace of 0.1 s the watchdog ends the command with 11, before anything is written.
+  InputDeadline deadline(started, command.time_limit > 0 ? command.time_limit + 0.1 : 0,
+                         "repairing", command.quiet);
+  const Structure structure = read_structure(command.structure_path, command.input, command.quiet);
+  if (const std::string problem = structure_problem(structure); !problem.empty())
+    throw InputError(command.structure_path, 1, 1, problem);
+  RepairOptions repair;
+  if (command.bounded) repair.max_changes = command.max_changes;
+  repair.direction = direction_from_name(command.changes);
+  repair.max_step = command.max_step;
+  repair.allow_remove = command.allow_remove;
+  for (const std::string& text : command.keep)
+    for (const Index v : parse_kept_locations(text, structure)) repair.keep.push_back(v);
+  if (command.time_limit > 0)
+    repair.limits.time_limit_seconds = std::max(
+        1e-3, command.time_limit -
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                started)
+                      .count());
+  auto progress = front_end::ProgressLine::on_terminal(command.quiet);
+  if (progress.enabled())
+    repair.limits.progress = [&](const CompileProgress& p) { show(progress, "repair", p); };
+  const RepairResult result =
+      repair_structure(structure, repair, *builtin_compilers().find("exact"));
+  deadline.disarm();
+  progress.clear();
+
+  if (result.status == RepairStatus::repaired) {
+    write_output(command.output, format_structure(*result.structure));
+    if (!command.map_path.empty())
+      write_output(command.map_path,
+                   format_map_json(*result.structure, *result.map,
+                                   {{"repaired_from", command.structure_path},
+                                    {"changes", result.changes.size()}}));
+  }
+  if (!command.quiet) {
+    std::string summary;
+    if (result.status == RepairStatus::repaired)
+      summary = result.changes.empty()
+                    ? "repair: buildable as it is, nothing changed"
+                    : fmt::format("repair: {} change{} (proved the fewest)",
+                                  result.changes.size(),
+                                  result.changes.size() == 1 ? "" : "s");
+    else if (result.status == RepairStatus::none_within_limit)
+      summary = "repair: no repair within the limit";
+    else
+      summary = "repair: undecided";
+    std::cerr << fmt::format("{} ({} locations) in {:.3f} s\n", summary,
+                             structure.location_count(), result.statistics.seconds);
+    for (const HeightChange& change : result.changes)
+      std::cerr << describe(structure, change) << '\n';
+    if (!result.reason.empty()) std::cerr << result.reason << '\n';
+  }
+  if (command.statistics)
+    for (const auto& [key, value] : result.statistics.extra)
+      std::cerr << key << ": " << value << '\n';
+  switch (result.status) {
+    case RepairStatus::repaired: return ExitStatus::ok;
+    case RepairStatus::none_within_limit: return ExitStatus::unbuildable;
+    case RepairStatus::undecided: return ExitStatus::undecided;
+  }
+  return ExitStatus::internal_error;
+}
+
 Command add_repair_command(CLI::App& parent) {
-  auto options = std::make_shared<RepairCommandOptions>();
+  auto options = std::make_shared<RepairCommand>();
   CLI::App* app = parent.add_subcommand(
       "repair", "Change as few target heights as possible to make a structure buildable");
   app->footer(
@@ -144,81 +214,9 @@ Command add_repair_command(CLI::App& parent) {
                 "also print the repair's counters on standard error, one 'name: value' per line");
   add_structure_input_options(*app, options->input);
   return {app, [options, max_changes] {
-            options->bounded = max_changes->count() > 0;
-            const auto started = std::chrono::steady_clock::now();
-            check_output_path(options->output);
-            check_output_path(options->map_path);
-            options->input.quiet = options->quiet;
-            // The repair stops itself at the limit, except inside steps that do not look at the
-            // clock (reading, the faces of a large grid, freeing the solver): past the limit and
-            // a grace of 0.1 s the watchdog ends the command with 11, before anything is written.
-            InputDeadline deadline(started, options->time_limit > 0 ? options->time_limit + 0.1 : 0,
-                                   "repairing", options->quiet);
-            const Structure structure = read_structure(options->structure_path, options->input);
-            if (const std::string problem = structure_problem(structure); !problem.empty())
-              throw InputError(options->structure_path, 1, 1, problem);
-            RepairOptions repair;
-            if (options->bounded) repair.max_changes = options->max_changes;
-            repair.direction = direction_from_name(options->changes);
-            repair.max_step = options->max_step;
-            repair.allow_remove = options->allow_remove;
-            for (const std::string& text : options->keep)
-              for (const Index v : parse_kept_locations(text, structure)) repair.keep.push_back(v);
-            if (options->time_limit > 0)
-              repair.limits.time_limit_seconds = std::max(
-                  1e-3, options->time_limit -
-                            std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                          started)
-                                .count());
-            const bool show_progress = !options->quiet && stderr_is_terminal();
-            if (show_progress)
-              repair.limits.progress = [](const CompileProgress& p) {
-                std::fprintf(stderr, "\rrepair: %.*s %llu  %.1f s   ",
-                             static_cast<int>(p.phase.size()), p.phase.data(),
-                             static_cast<unsigned long long>(p.done), p.seconds);
-                std::fflush(stderr);
-              };
-            const RepairResult result =
-                repair_structure(structure, repair, *builtin_compilers().find("exact"));
-            deadline.disarm();
-            if (show_progress) std::fprintf(stderr, "\r\033[K");
-
-            if (result.status == RepairStatus::repaired) {
-              write_output(options->output, format_structure(*result.structure));
-              if (!options->map_path.empty())
-                write_output(options->map_path,
-                             format_map_json(*result.structure, *result.map,
-                                             {{"repaired_from", options->structure_path},
-                                              {"changes", result.changes.size()}}));
-            }
-            if (!options->quiet) {
-              std::string summary;
-              if (result.status == RepairStatus::repaired)
-                summary = result.changes.empty()
-                              ? "repair: buildable as it is, nothing changed"
-                              : fmt::format("repair: {} change{} (proved the fewest)",
-                                            result.changes.size(),
-                                            result.changes.size() == 1 ? "" : "s");
-              else if (result.status == RepairStatus::none_within_limit)
-                summary = "repair: no repair within the limit";
-              else
-                summary = "repair: undecided";
-              std::cerr << fmt::format("{} ({} locations) in {:.3f} s\n", summary,
-                                       structure.location_count(), result.statistics.seconds);
-              for (const HeightChange& change : result.changes)
-                std::cerr << describe(structure, change) << '\n';
-              if (!result.reason.empty()) std::cerr << result.reason << '\n';
-            }
-            if (options->statistics)
-              for (const auto& [key, value] : result.statistics.extra)
-                std::cerr << key << ": " << value << '\n';
-            switch (result.status) {
-              case RepairStatus::repaired: return exit_ok;
-              case RepairStatus::none_within_limit: return exit_unbuildable;
-              case RepairStatus::undecided: return exit_undecided;
-            }
-            return exit_internal_error;
-          }};
+    options->bounded = max_changes->count() > 0;
+    return run_repair(*options);
+  }};
 }
 
 }  // namespace termes::cli

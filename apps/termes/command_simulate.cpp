@@ -26,10 +26,7 @@ namespace termes::cli {
 
 namespace {
 
-// Not every run built the structure (deadlock or step limit).
-constexpr int exit_incomplete = 1;
-
-struct SimulateCommandOptions {
+struct SimulateCommand {
   std::string structure_path;
   std::string map_path;
   std::uint32_t robots = 5;
@@ -47,7 +44,7 @@ struct SimulateCommandOptions {
 
 // Refuses (exit 2) probabilities robots cannot follow, or warns with --warn-probabilities; says
 // when there are none and the uniform ones of Sec. 8's baseline are used instead.
-void check_map_probabilities(const SimulateCommandOptions& options, const std::string& map_path,
+void check_map_probabilities(const SimulateCommand& options, const std::string& map_path,
                              const Structure& structure, const Map& map) {
   if (options.uniform) return;
   if (!map.has_probabilities()) {
@@ -78,7 +75,7 @@ void check_map_probabilities(const SimulateCommandOptions& options, const std::s
 }
 
 // Warns if the map is not valid (robots may deadlock) and checks its probabilities.
-void check_simulated_map(const SimulateCommandOptions& options, const std::string& map_path,
+void check_simulated_map(const SimulateCommand& options, const std::string& map_path,
                          const Structure& structure, const Map& map) {
   if (const ValidationReport report = validate_map(structure, map);
       !report.valid() && !options.quiet)
@@ -88,7 +85,7 @@ void check_simulated_map(const SimulateCommandOptions& options, const std::strin
 }
 
 // The title of a run's panel in the replay: the map's file name and the probabilities used.
-std::string replay_label(const SimulateCommandOptions& options, const std::string& map_path,
+std::string replay_label(const SimulateCommand& options, const std::string& map_path,
                          const Map& map) {
   const std::string name = std::filesystem::path(map_path).filename().string();
   if (options.uniform) return name + ": uniform probabilities (--uniform)";
@@ -98,7 +95,7 @@ std::string replay_label(const SimulateCommandOptions& options, const std::strin
 
 // The --compare run: the first run's seed and options along the other map, recorded for the
 // replay; its result on standard error, as the CSV row of a run would give it.
-ReplayRun simulate_comparison(const SimulateCommandOptions& options, const Structure& structure,
+ReplayRun simulate_comparison(const SimulateCommand& options, const Structure& structure,
                               const Map& map, SimulationOptions simulation,
                               std::chrono::steady_clock::time_point started) {
   simulation.seed = options.seed;
@@ -121,8 +118,120 @@ ReplayRun simulate_comparison(const SimulateCommandOptions& options, const Struc
 
 }  // namespace
 
+ExitStatus run_simulate(const SimulateCommand& command) {
+  const auto started = std::chrono::steady_clock::now();
+  InputDeadline input_deadline(started, command.time_limit,
+                               "reading and checking the input", command.quiet);
+  const StructureAndMap input =
+      read_structure_and_map(command.structure_path, command.map_path);
+  const Structure& structure = input.structure;
+  const MapFile& map_file = input.map_file;
+  check_output_path(command.replay_path);
+  check_simulated_map(command, command.map_path, structure, map_file.map);
+  std::optional<MapFile> compared;
+  if (!command.compare_map_path.empty()) {
+    compared = read_map_file(command.compare_map_path);
+    require_same_structure(*compared, structure, command.compare_map_path);
+    check_simulated_map(command, command.compare_map_path, structure, compared->map);
+  }
+  input_deadline.disarm();  // the simulation looks at the rest of the limit itself
+
+  SimulationOptions simulation;
+  simulation.robots = command.robots;
+  simulation.max_steps = command.max_steps;
+  simulation.use_map_probabilities = !command.uniform;
+  simulation.spacing = command.spacing == to_string(SpacingRule::strict)
+                           ? SpacingRule::strict
+                           : SpacingRule::yield_to_robots_ahead;
+  auto progress = front_end::ProgressLine::on_terminal(command.quiet);
+  std::uint32_t run = 0;
+  auto last_report = std::chrono::steady_clock::now();
+  if (progress.enabled())
+    simulation.progress = [&](const SimulationProgress& p) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report < std::chrono::milliseconds(200)) return;
+      last_report = now;
+      progress.show("run {} of {}: step {}, {} of {} bricks", run, command.runs, p.steps,
+                    p.bricks_attached, p.bricks_total);
+    };
+
+  std::cout << "run,seed,outcome,steps,trips,wasted_trips\n";
+  std::vector<std::uint64_t> completed_steps;
+  std::vector<ReplayRun> replay_runs;
+  bool timed_out = false;
+  for (run = 1; run <= command.runs; ++run) {
+    simulation.seed = command.seed + run - 1;
+    if (command.time_limit > 0) {
+      const double used =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
+              .count();
+      if (used >= command.time_limit) {
+        timed_out = true;
+        break;
+      }
+      simulation.time_limit_seconds = command.time_limit - used;
+    }
+    ReplayRecorder recorder(structure);
+    const bool recorded = run == 1 && !command.replay_path.empty();
+    simulation.on_action = recorded ? recorder.callback() : nullptr;
+    const SimulationResult result =
+        simulate_construction(structure, map_file.map, simulation);
+    if (recorded)
+      replay_runs.push_back({replay_label(command, command.map_path, map_file.map),
+                             result, recorder.events(result.steps)});
+    progress.clear();
+    std::cout << fmt::format("{},{},{},{},{},{}\n", run, simulation.seed,
+                             to_string(result.outcome), result.steps, result.trips,
+                             result.wasted_trips)
+              << std::flush;
+    timed_out |= result.outcome == SimulationOutcome::time_limit;
+    if (result.outcome == SimulationOutcome::completed)
+      completed_steps.push_back(result.steps);
+    else if (!command.quiet && !result.deadlock_report.empty())
+      std::cerr << fmt::format("run {}: {}", run, result.deadlock_report);
+  }
+  bool comparison_incomplete = false;
+  if (compared && !replay_runs.empty()) {
+    ReplayRun comparison = simulate_comparison(command, structure, compared->map,
+                                               simulation, started);
+    comparison_incomplete = comparison.result.outcome != SimulationOutcome::completed;
+    timed_out |= comparison.result.outcome == SimulationOutcome::time_limit;
+    replay_runs.push_back(std::move(comparison));
+  }
+  if (!replay_runs.empty()) {
+    const std::string page = replay_html(
+        structure, replay_runs,
+        fmt::format("{}: {} robots, seed {}",
+                    std::filesystem::path(command.structure_path).filename().string(),
+                    command.robots, command.seed));
+    write_output(command.replay_path, page);
+    if (!command.quiet)
+      std::cerr << fmt::format("replay: {} ({:.0f} KB, {} run{}, {} steps)\n",
+                               command.replay_path, page.size() / 1024.0,
+                               replay_runs.size(), replay_runs.size() > 1 ? "s" : "",
+                               replay_runs.front().result.steps);
+  }
+  // The summary goes to standard error, so that standard output stays one CSV.
+  if (completed_steps.empty()) {
+    std::cerr << fmt::format("steps: no run of {} completed\n", command.runs);
+    // No run built the structure (deadlock or step limit): a negative answer.
+    return timed_out ? ExitStatus::undecided : ExitStatus::negative_answer;
+  }
+  double sum = 0;
+  for (const std::uint64_t s : completed_steps) sum += static_cast<double>(s);
+  std::cerr << fmt::format(
+      "steps: mean {:.1f} min {} max {} ({} of {} runs completed, {} robots)\n",
+      sum / static_cast<double>(completed_steps.size()),
+      *std::min_element(completed_steps.begin(), completed_steps.end()),
+      *std::max_element(completed_steps.begin(), completed_steps.end()),
+      completed_steps.size(), command.runs, command.robots);
+  if (completed_steps.size() == command.runs && !comparison_incomplete) return ExitStatus::ok;
+  // Not every run built the structure: a negative answer.
+  return timed_out ? ExitStatus::undecided : ExitStatus::negative_answer;
+}
+
 Command add_simulate_command(CLI::App& parent) {
-  auto options = std::make_shared<SimulateCommandOptions>();
+  auto options = std::make_shared<SimulateCommand>();
   CLI::App* app = parent.add_subcommand(
       "simulate", "Simulate robots building the structure along the map (Sec. 8)");
   app->footer(
@@ -180,118 +289,7 @@ Command add_simulate_command(CLI::App& parent) {
                   "side by side; its result goes to standard error")
       ->type_name("MAP2.json")
       ->needs(replay);
-  return {app, [options] {
-            const auto started = std::chrono::steady_clock::now();
-            InputDeadline input_deadline(started, options->time_limit,
-                                         "reading and checking the input", options->quiet);
-            const StructureAndMap input =
-                read_structure_and_map(options->structure_path, options->map_path);
-            const Structure& structure = input.structure;
-            const MapFile& map_file = input.map_file;
-            check_output_path(options->replay_path);
-            check_simulated_map(*options, options->map_path, structure, map_file.map);
-            std::optional<MapFile> compared;
-            if (!options->compare_map_path.empty()) {
-              compared = read_map_file(options->compare_map_path);
-              require_same_structure(*compared, structure, options->compare_map_path);
-              check_simulated_map(*options, options->compare_map_path, structure, compared->map);
-            }
-            input_deadline.disarm();  // the simulation looks at the rest of the limit itself
-
-            SimulationOptions simulation;
-            simulation.robots = options->robots;
-            simulation.max_steps = options->max_steps;
-            simulation.use_map_probabilities = !options->uniform;
-            simulation.spacing = options->spacing == to_string(SpacingRule::strict)
-                                     ? SpacingRule::strict
-                                     : SpacingRule::yield_to_robots_ahead;
-            const bool show_progress = !options->quiet && stderr_is_terminal();
-            std::uint32_t run = 0;
-            auto last_report = std::chrono::steady_clock::now();
-            if (show_progress)
-              simulation.progress = [&](const SimulationProgress& p) {
-                const auto now = std::chrono::steady_clock::now();
-                if (now - last_report < std::chrono::milliseconds(200)) return;
-                last_report = now;
-                std::fprintf(stderr, "\rrun %u of %u: step %llu, %llu of %llu bricks   ", run,
-                             options->runs, static_cast<unsigned long long>(p.steps),
-                             static_cast<unsigned long long>(p.bricks_attached),
-                             static_cast<unsigned long long>(p.bricks_total));
-                std::fflush(stderr);
-              };
-
-            std::cout << "run,seed,outcome,steps,trips,wasted_trips\n";
-            std::vector<std::uint64_t> completed_steps;
-            std::vector<ReplayRun> replay_runs;
-            bool timed_out = false;
-            for (run = 1; run <= options->runs; ++run) {
-              simulation.seed = options->seed + run - 1;
-              if (options->time_limit > 0) {
-                const double used =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
-                        .count();
-                if (used >= options->time_limit) {
-                  timed_out = true;
-                  break;
-                }
-                simulation.time_limit_seconds = options->time_limit - used;
-              }
-              ReplayRecorder recorder(structure);
-              const bool recorded = run == 1 && !options->replay_path.empty();
-              simulation.on_action = recorded ? recorder.callback() : nullptr;
-              const SimulationResult result =
-                  simulate_construction(structure, map_file.map, simulation);
-              if (recorded)
-                replay_runs.push_back({replay_label(*options, options->map_path, map_file.map),
-                                       result, recorder.events(result.steps)});
-              if (show_progress) std::fprintf(stderr, "\r\033[K");
-              std::cout << fmt::format("{},{},{},{},{},{}\n", run, simulation.seed,
-                                       to_string(result.outcome), result.steps, result.trips,
-                                       result.wasted_trips)
-                        << std::flush;
-              timed_out |= result.outcome == SimulationOutcome::time_limit;
-              if (result.outcome == SimulationOutcome::completed)
-                completed_steps.push_back(result.steps);
-              else if (!options->quiet && !result.deadlock_report.empty())
-                std::cerr << fmt::format("run {}: {}", run, result.deadlock_report);
-            }
-            bool comparison_incomplete = false;
-            if (compared && !replay_runs.empty()) {
-              ReplayRun comparison = simulate_comparison(*options, structure, compared->map,
-                                                         simulation, started);
-              comparison_incomplete = comparison.result.outcome != SimulationOutcome::completed;
-              timed_out |= comparison.result.outcome == SimulationOutcome::time_limit;
-              replay_runs.push_back(std::move(comparison));
-            }
-            if (!replay_runs.empty()) {
-              const std::string page = replay_html(
-                  structure, replay_runs,
-                  fmt::format("{}: {} robots, seed {}",
-                              std::filesystem::path(options->structure_path).filename().string(),
-                              options->robots, options->seed));
-              write_output(options->replay_path, page);
-              if (!options->quiet)
-                std::cerr << fmt::format("replay: {} ({:.0f} KB, {} run{}, {} steps)\n",
-                                         options->replay_path, page.size() / 1024.0,
-                                         replay_runs.size(), replay_runs.size() > 1 ? "s" : "",
-                                         replay_runs.front().result.steps);
-            }
-            // The summary goes to standard error, so that standard output stays one CSV.
-            if (completed_steps.empty()) {
-              std::cerr << fmt::format("steps: no run of {} completed\n", options->runs);
-              return timed_out ? exit_undecided : exit_incomplete;
-            }
-            double sum = 0;
-            for (const std::uint64_t s : completed_steps) sum += static_cast<double>(s);
-            std::cerr << fmt::format(
-                "steps: mean {:.1f} min {} max {} ({} of {} runs completed, {} robots)\n",
-                sum / static_cast<double>(completed_steps.size()),
-                *std::min_element(completed_steps.begin(), completed_steps.end()),
-                *std::max_element(completed_steps.begin(), completed_steps.end()),
-                completed_steps.size(), options->runs, options->robots);
-            if (completed_steps.size() == options->runs && !comparison_incomplete) return exit_ok;
-            return timed_out ? exit_undecided : exit_incomplete;
-          }};
+  return {app, [options] { return run_simulate(*options); }};
 }
 
 }  // namespace termes::cli

@@ -13,7 +13,7 @@
 namespace termes::cli {
 
 namespace {
-struct ValidateOptions {
+struct ValidateCommand {
   std::string structure_path;
   std::string map_path;
   std::size_t max_lines = 100;
@@ -23,8 +23,43 @@ struct ValidateOptions {
 };
 }  // namespace
 
+ExitStatus run_validate(const ValidateCommand& command) {
+  const Structure structure = read_structure(command.structure_path, command.input, command.quiet);
+  const MapFile map_file = read_map_file(command.map_path);
+  require_same_structure(map_file, structure, command.map_path);
+  ValidationOptions validation;
+  validation.max_listed_per_property = command.max_lines;
+  const ValidationReport report = validate_map(structure, map_file.map, validation);
+  ProbabilityCheckOptions probability_options;
+  probability_options.max_listed = command.max_lines;
+  const ProbabilityReport probabilities =
+      check_probabilities(structure, map_file.map, probability_options);
+  const bool warn_only = command.warn_probabilities;
+  if (warn_only && !probabilities.ok() && !command.quiet) {
+    for (const std::string& line : probabilities.lines())
+      std::cerr << "warning: " << line << '\n';
+    std::cerr << "warning: " << probabilities.summary() << '\n';
+  }
+  if (report.valid() && (probabilities.ok() || warn_only)) {
+    if (!command.quiet)
+      std::cout << fmt::format("valid map: {} locations{}\n",
+                               structure.location_count(),
+                               probabilities.has_probabilities && probabilities.ok()
+                                   ? ", probabilities sum to 1"
+                                   : "");
+    return ExitStatus::ok;
+  }
+  if (command.quiet) return ExitStatus::negative_answer;
+  for (const std::string& line : report.lines()) std::cout << line << '\n';
+  if (!warn_only)
+    for (const std::string& line : probabilities.lines()) std::cout << line << '\n';
+  if (!report.valid()) std::cerr << report.summary() << '\n';
+  if (!warn_only && !probabilities.ok()) std::cerr << probabilities.summary() << '\n';
+  return ExitStatus::negative_answer;
+}
+
 Command add_validate_command(CLI::App& parent) {
-  auto options = std::make_shared<ValidateOptions>();
+  auto options = std::make_shared<ValidateCommand>();
   CLI::App* app = parent.add_subcommand(
       "validate", "Check a map against every property of a valid map (docs/formats.md)");
   app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for standard input)")
@@ -44,41 +79,7 @@ Command add_validate_command(CLI::App& parent) {
               "traversable outgoing edge of a location has one above 0, they sum to 1, and "
               "steep edges have none above 0.\nExit status: 0 valid; 1 invalid (one problem "
               "per line on standard output, a summary on standard error); 2 bad input.");
-  return {app, [options] {
-            options->input.quiet = options->quiet;
-            const Structure structure = read_structure(options->structure_path, options->input);
-            const MapFile map_file = read_map_file(options->map_path);
-            require_same_structure(map_file, structure, options->map_path);
-            ValidationOptions validation;
-            validation.max_listed_per_property = options->max_lines;
-            const ValidationReport report = validate_map(structure, map_file.map, validation);
-            ProbabilityCheckOptions probability_options;
-            probability_options.max_listed = options->max_lines;
-            const ProbabilityReport probabilities =
-                check_probabilities(structure, map_file.map, probability_options);
-            const bool warn_only = options->warn_probabilities;
-            if (warn_only && !probabilities.ok() && !options->quiet) {
-              for (const std::string& line : probabilities.lines())
-                std::cerr << "warning: " << line << '\n';
-              std::cerr << "warning: " << probabilities.summary() << '\n';
-            }
-            if (report.valid() && (probabilities.ok() || warn_only)) {
-              if (!options->quiet)
-                std::cout << fmt::format("valid map: {} locations{}\n",
-                                         structure.location_count(),
-                                         probabilities.has_probabilities && probabilities.ok()
-                                             ? ", probabilities sum to 1"
-                                             : "");
-              return exit_ok;
-            }
-            if (options->quiet) return exit_invalid_map;
-            for (const std::string& line : report.lines()) std::cout << line << '\n';
-            if (!warn_only)
-              for (const std::string& line : probabilities.lines()) std::cout << line << '\n';
-            if (!report.valid()) std::cerr << report.summary() << '\n';
-            if (!warn_only && !probabilities.ok()) std::cerr << probabilities.summary() << '\n';
-            return exit_invalid_map;
-          }};
+  return {app, [options] { return run_validate(*options); }};
 }
 
 }  // namespace termes::cli

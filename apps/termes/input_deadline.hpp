@@ -37,7 +37,8 @@ class InputDeadline {
                        .c_str(),
                    stderr);
       std::fflush(stderr);
-      std::_Exit(front_end::exit_undecided);  // no destructors: the main thread is mid-work
+      // No destructors: the main thread is mid-work.
+      std::_Exit(front_end::exit_code(front_end::ExitStatus::undecided));
     });
   }
   ~InputDeadline() { disarm(); }

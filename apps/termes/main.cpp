@@ -43,8 +43,6 @@ void write_output(const std::string& path, const std::string& text) {
   if (!out.flush()) throw InputError(path, 0, 0, "cannot write the output file");
 }
 
-bool stderr_is_terminal() { return isatty(fileno(stderr)) != 0; }
-
 void check_output_path(const std::string& path) {
   if (path.empty() || path == "-") return;
   namespace fs = std::filesystem;
@@ -71,13 +69,14 @@ void add_structure_input_options(CLI::App& app, StructureInputOptions& options) 
       ->capture_default_str();
 }
 
-Structure read_structure(const std::string& path, const StructureInputOptions& options) {
+Structure read_structure(const std::string& path, const StructureInputOptions& options,
+                         bool quiet) {
   std::vector<std::string> warnings;
   StructureReadOptions read;
   read.max_cells = options.max_locations;
   read.warnings = &warnings;
   Structure structure = read_structure_file(path, read);
-  if (!options.quiet)
+  if (!quiet)
     for (const std::string& warning : warnings) std::cerr << "warning: " << warning << '\n';
   return structure;
 }
@@ -103,10 +102,11 @@ int main(int argc, char** argv) {
       add_compile_command(app), add_validate_command(app), add_generate_command(app),
       add_render_command(app), add_optimize_command(app), add_simulate_command(app),
       add_repair_command(app)};
-  if (const auto status = termes::front_end::parse(app, argc, argv)) return *status;
+  if (const auto status = termes::front_end::parse(app, argc, argv))
+    return termes::front_end::exit_code(*status);
   return termes::front_end::run<termes::InputError>("termes", [&] {
     for (const Command& command : commands)
       if (command.app->parsed()) return command.run();
-    return exit_bad_input;
+    return ExitStatus::bad_input;  // not reached: parse requires one subcommand
   });
 }

@@ -21,7 +21,7 @@ struct StructureAndMap {
 inline StructureAndMap read_structure_and_map(const std::string& structure_path,
                                               const std::string& map_path,
                                               const StructureInputOptions& options = {}) {
-  StructureAndMap input{read_structure(structure_path, options), {}};
+  StructureAndMap input{read_structure(structure_path, options, /*quiet=*/false), {}};
   if (const std::string problem = structure_problem(input.structure); !problem.empty())
     throw InputError(structure_path, 1, 1, problem);
   input.map_file = read_map_file(map_path);

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
       const Structure s = generate(family, g).structure;
       CompileOptions quick;
       quick.time_limit_seconds = time_limit;
-      quick.explanation_seconds = 0;
+      quick.parameters.emplace("explain-seconds", "0");
       if (run_compiler(exact, s, quick).status != CompileStatus::unbuildable) continue;
       RepairOptions options;
       options.limits.time_limit_seconds = time_limit;

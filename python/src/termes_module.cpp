@@ -23,6 +23,8 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "bfd/registry.hpp"
 #include "termes/compilers/compiler.hpp"
 #include "termes/generators/generators.hpp"
@@ -333,20 +335,20 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
     throw std::invalid_argument("time_limit must be a non-negative number of seconds");
   if (explanation_seconds < 0 || !std::isfinite(explanation_seconds))
     throw std::invalid_argument("explanation_seconds must be a non-negative number of seconds");
-  if (!compiler.takes_search_orderings() && (!variable_ordering.empty() || !value_ordering.empty()))
-    throw std::invalid_argument("variable_ordering and value_ordering choose the search order "
-                                "of edge-csp and location-csp; " + compiler.name() +
-                                " has no such orderings");
   std::atomic<bool> cancel{false};
   CompileOptions options;
   options.time_limit_seconds = time_limit;
   options.node_limit = node_limit;
   options.seed = seed;
   options.memory_limit_kb = memory_limit_mb * 1024;
+  // The keyword arguments that name a compiler's declared options; run_compiler refuses them
+  // where the compiler does not declare them (explanation_seconds, with a default, is passed
+  // only where it is declared).
   options.parameters = std::move(parameters);
-  options.variable_ordering = std::move(variable_ordering);
-  options.value_ordering = std::move(value_ordering);
-  options.explanation_seconds = explanation_seconds;
+  if (!variable_ordering.empty()) options.parameters.emplace("variable-ordering", variable_ordering);
+  if (!value_ordering.empty()) options.parameters.emplace("value-ordering", value_ordering);
+  if (find_option(compiler, "explain-seconds"))
+    options.parameters.emplace("explain-seconds", fmt::format("{}", explanation_seconds));
   options.cancel = &cancel;
   // The structure is copied: the Python object may be changed or freed by another thread while
   // the GIL is released.
@@ -551,13 +553,14 @@ py::list compiler_list() {
   py::list out;
   for (const Compiler* c : builtin_compilers().compilers()) {
     py::dict parameters;
-    for (const auto& [name, description] : c->parameters()) parameters[py::str(name)] = description;
+    for (const CompilerOption& option : c->declared_options())
+      parameters[py::str(option.name)] = option_help(option);
     py::dict d;
     d["name"] = c->name();
     d["description"] = c->description();
     d["complete"] = c->is_complete();
     d["parameters"] = parameters;
-    d["takes_search_orderings"] = c->takes_search_orderings();
+    d["takes_search_orderings"] = find_option(*c, "variable-ordering") != nullptr;
     out.append(d);
   }
   return out;

@@ -134,7 +134,7 @@ TEST_CASE("exact --set objective=any takes bfd-planar's map when Alg. 1 succeeds
   CHECK_FALSE(has_extra(exact, "estimated_steps_bfd_planar"));
   any.parameters["objective"] = "fastest";
   CHECK_THROWS_WITH(run_compiler(compiler("exact"), g.structure, any),
-                    Catch::Contains("expected construction or any"));
+                    Catch::Contains("expected construction, any"));
 }
 
 namespace {
@@ -329,16 +329,16 @@ TEST_CASE("exact stops at limits with undecided and says where", "[exact]") {
   REQUIRE_FALSE(find_unbuildability_certificate(s));
   CompileOptions options;
   options.node_limit = 20;
-  options.explanation_seconds = 0;
+  options.parameters.emplace("explain-seconds", "0");
   const CompileResult r = run_compiler(compiler("exact"), s, options);
   CHECK(r.status == CompileStatus::undecided);
   CHECK_THAT(r.reason, Catch::Contains("node limit"));
   std::atomic<bool> cancel{true};
   CompileOptions cancelled;
   cancelled.cancel = &cancel;
-  cancelled.explanation_seconds = 0;
+  cancelled.parameters.emplace("explain-seconds", "0");
   CHECK(run_compiler(compiler("exact"), s, cancelled).status == CompileStatus::undecided);
   CompileOptions unlimited;
-  unlimited.explanation_seconds = 0;
+  unlimited.parameters.emplace("explain-seconds", "0");
   CHECK(run_compiler(compiler("exact"), s, unlimited).status == CompileStatus::unbuildable);
 }

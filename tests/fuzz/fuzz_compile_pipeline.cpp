@@ -67,8 +67,8 @@ std::optional<Structure> decode_structure(Bytes& bytes) {
 }
 
 // Two bytes choose the compiler parameters: each known parameter a value from its documented
-// list (sat_parameters() in termes/src/compilers/exact/sat_compiler.cpp, acyclicity_check_names, the CSP
-// orderings), only for the compilers that take it.
+// list (sat_options() in termes/src/compilers/exact/sat_compiler.cpp, acyclicity_check_names, the CSP
+// orderings), only for the compilers that declare it.
 struct ParameterChoice {
   std::uint16_t bits = 0;
   std::string_view pick(unsigned shift, std::initializer_list<std::string_view> values) const {
@@ -81,9 +81,9 @@ CompileOptions options_for(const Compiler& compiler, const ParameterChoice& choi
   CompileOptions options;
   options.time_limit_seconds = 5;
   options.node_limit = 200'000;
-  options.explanation_seconds = 0.5;
   options.seed = 1 + (choice.bits >> 14);
-  for (const auto& [name, description] : compiler.parameters()) {
+  for (const CompilerOption& option : compiler.declared_options()) {
+    const std::string& name = option.name;
     std::string_view value;
     if (name == "phases") value = choice.pick(0, {"away-from-start", "hints", "none"});
     else if (name == "implied") value = choice.pick(2, {"switches", "both-ways", "none"});
@@ -91,11 +91,11 @@ CompileOptions options_for(const Compiler& compiler, const ParameterChoice& choi
     else if (name == "configuration") value = choice.pick(6, {"default", "plain", "sat", "unsat"});
     else if (name == "acyclicity")
       value = choice.pick(8, {acyclicity_check_names[0], acyclicity_check_names[1]});
+    else if (name == "variable-ordering")
+      value = csp_variable_ordering_names[(choice.bits >> 10) & 3u];
+    else if (name == "value-ordering") value = csp_value_ordering_names[(choice.bits >> 12) & 3u];
+    else if (name == "explain-seconds") value = "0.5";
     if (!value.empty()) options.parameters.emplace(name, std::string(value));
-  }
-  if (compiler.name() == "edge-csp" || compiler.name() == "location-csp") {
-    options.variable_ordering = csp_variable_ordering_names[(choice.bits >> 10) & 3u];
-    options.value_ordering = csp_value_ordering_names[(choice.bits >> 12) & 3u];
   }
   return options;
 }

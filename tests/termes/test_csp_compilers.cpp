@@ -55,9 +55,13 @@ std::string disagreement(const Structure& s, const CompileOptions& options = {},
     const CompileStatus expected = buildable ? CompileStatus::map : CompileStatus::unbuildable;
     if (result.status == expected) continue;
     if (limited && result.status == CompileStatus::undecided) continue;
+    const auto given = [&](std::string_view option) {
+      const auto it = options.parameters.find(option);
+      return it == options.parameters.end() ? std::string{} : it->second;
+    };
     return fmt::format("{} says {} but the oracle says {} (orderings '{}' / '{}') for\n{}", name,
-                       to_string(result.status), to_string(expected), options.variable_ordering,
-                       options.value_ordering, format_structure(s));
+                       to_string(result.status), to_string(expected), given("variable-ordering"),
+                       given("value-ordering"), format_structure(s));
   }
   return {};
 }
@@ -104,8 +108,8 @@ void check_sweep(Cell start, std::initializer_list<Cell> exits) {
 
 CompileOptions with_orderings(std::string_view variable, std::string_view value) {
   CompileOptions options;
-  options.variable_ordering = variable;
-  options.value_ordering = value;
+  if (!variable.empty()) options.parameters["variable-ordering"] = variable;
+  if (!value.empty()) options.parameters["value-ordering"] = value;
   return options;
 }
 

@@ -91,7 +91,7 @@ bool subset_satisfiable_by_enumeration(const Structure& s, const std::vector<Ind
 
 TEST_CASE("sat is registered, complete, and describes its parameters", "[sat]") {
   CHECK(sat().is_complete());
-  CHECK(sat().parameters().size() >= 3);
+  CHECK(sat().declared_options().size() >= 3);
   const Structure s = parse_structure("1S 1\n1 1E\n", "test");
   CompileOptions options;
   options.parameters = {{"no-such", "1"}};
@@ -146,7 +146,7 @@ TEST_CASE("sat decides terrain with holes and cliffs, both ways", "[sat][terrain
     options.holes = 0.1;
     const Structure s = generate(Family::terrain, options).structure;
     CompileOptions quick;
-    quick.explanation_seconds = 0;
+    quick.parameters.emplace("explain-seconds", "0");
     const CompileResult r = run_compiler(sat(), s, quick);
     REQUIRE(r.status != CompileStatus::undecided);
     (r.status == CompileStatus::map ? maps : unbuildable) += 1;
@@ -168,7 +168,7 @@ TEST_CASE("the compile seed reaches the SAT solver, and the verdict does not dep
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     INFO(seed);
     CompileOptions options;
-    options.explanation_seconds = 0;
+    options.parameters.emplace("explain-seconds", "0");
     options.seed = seed;
     const CompileResult r = run_compiler(sat(), s, options);
     CHECK(r.status == CompileStatus::unbuildable);
@@ -195,7 +195,7 @@ TEST_CASE("sat stops at its limits with undecided", "[sat]") {
   }
   const Structure s = parse_structure(text, "bay");
   CompileOptions options;
-  options.explanation_seconds = 0;
+  options.parameters.emplace("explain-seconds", "0");
   options.node_limit = 50;
   const CompileResult limited = run_compiler(sat(), s, options);
   CHECK(limited.status == CompileStatus::undecided);
@@ -203,16 +203,16 @@ TEST_CASE("sat stops at its limits with undecided", "[sat]") {
   std::atomic<bool> cancel{true};
   CompileOptions cancelled;
   cancelled.cancel = &cancel;
-  cancelled.explanation_seconds = 0;
+  cancelled.parameters.emplace("explain-seconds", "0");
   CHECK(run_compiler(sat(), s, cancelled).status == CompileStatus::undecided);
   CompileOptions memory;
   memory.memory_limit_kb = 1024;  // less than the process holds already
-  memory.explanation_seconds = 0;
+  memory.parameters.emplace("explain-seconds", "0");
   const CompileResult by_memory = run_compiler(sat(), s, memory);
   CHECK(by_memory.status == CompileStatus::undecided);
   CHECK_THAT(by_memory.reason, Catch::Contains("memory limit of 1 MB reached"));
   CompileOptions unlimited;
-  unlimited.explanation_seconds = 0;
+  unlimited.parameters.emplace("explain-seconds", "0");
   const CompileResult decided = run_compiler(sat(), s, unlimited);
   CHECK(decided.status == CompileStatus::unbuildable);
   CHECK(decided.statistics.nodes > 50);
@@ -231,7 +231,7 @@ TEST_CASE("unbuildable without a certificate: the conflicting locations are unsa
     for_each_adjacent_pair(s, [&](Index, Index) { ++edge_count; });
     if (edge_count > 16 || find_unbuildability_certificate(s) || brute_force_map(s)) continue;
     CompileOptions options;
-    options.explanation_seconds = 5;
+    options.parameters.emplace("explain-seconds", "5");
     const CompileResult r = run_compiler(sat(), s, options);
     REQUIRE(r.status == CompileStatus::unbuildable);
     const auto conflict = find_conflicting_locations(s, options);

@@ -37,23 +37,83 @@ std::uint64_t current_rss_kb() {
   return resident_pages * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE)) / 1024;
 }
 
-CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
-                           const CompileOptions& options) {
-  if (const std::string problem = structure_problem(structure); !problem.empty())
-    throw std::invalid_argument(problem);
+namespace {
+
+std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+}  // namespace
+
+const std::vector<CompilerOption>& Compiler::declared_options() const {
+  static const std::vector<CompilerOption> none;
+  return none;
+}
+
+std::string option_help(const CompilerOption& option) {
+  std::string values = listed(option.values);
+  if (!option.default_value.empty())
+    values += (values.empty() ? "default: " : "; default: ") + option.default_value;
+  return values.empty() ? option.description : option.description + " (" + values + ")";
+}
+
+std::optional<std::string> non_negative_seconds(std::string_view value) {
+  const std::string text(value);
+  try {
+    std::size_t used = 0;
+    const double seconds = std::stod(text, &used);
+    if (used == text.size() && seconds >= 0 && seconds < 1e15) return std::nullopt;
+  } catch (const std::exception&) {
+  }
+  return "a non-negative number of seconds";
+}
+
+const CompilerOption* find_option(const Compiler& compiler, std::string_view name) {
+  for (const CompilerOption& option : compiler.declared_options())
+    if (option.name == name) return &option;
+  return nullptr;
+}
+
+void check_options(const Compiler& compiler, const CompileOptions& options) {
   for (const auto& [name, value] : options.parameters) {
-    bool known = false;
-    std::string names;
-    for (const auto& [known_name, description] : compiler.parameters()) {
-      known |= known_name == name;
-      if (!names.empty()) names += ", ";
-      names += known_name;
-    }
-    if (!known)
+    const CompilerOption* option = find_option(compiler, name);
+    if (option == nullptr) {
+      std::vector<std::string> names;
+      for (const CompilerOption& known : compiler.declared_options()) names.push_back(known.name);
       throw std::invalid_argument(fmt::format(
           "the compiler {} has no parameter '{}' ({})", compiler.name(), name,
-          names.empty() ? "it takes none" : "it knows " + names));
+          names.empty() ? "it takes none" : "it knows " + listed(names)));
+    }
+    const std::string shown = value.size() > 40 ? value.substr(0, 40) + "..." : value;
+    if (!option->values.empty() &&
+        std::find(option->values.begin(), option->values.end(), value) == option->values.end())
+      throw std::invalid_argument(
+          option->value_noun.empty()
+              ? fmt::format("{}: unknown value '{}' for {} (expected {})", compiler.name(), shown,
+                            name, listed(option->values))
+              : fmt::format("{}: unknown {} '{}' (expected {})", compiler.name(),
+                            option->value_noun, shown, listed(option->values)));
+    if (option->values.empty() && option->check)
+      if (const std::optional<std::string> expected = option->check(value))
+        throw std::invalid_argument(fmt::format("{}: {}: expected {}, got '{}'", compiler.name(),
+                                                name, *expected, shown));
   }
+}
+
+std::string_view option_value(const CompileOptions& options, const CompilerOption& option) {
+  const auto given = options.parameters.find(option.name);
+  return given == options.parameters.end() ? std::string_view{option.default_value}
+                                           : std::string_view{given->second};
+}
+
+CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
+                           const CompileOptions& options) {
+  // Options first, so that a wrong one is reported even for a structure refused below.
+  check_options(compiler, options);
+  if (const std::string problem = structure_problem(structure); !problem.empty())
+    throw std::invalid_argument(problem);
   using Clock = std::chrono::steady_clock;
   const auto begin = Clock::now();
   CompileResult result = compiler.compile(structure, options);

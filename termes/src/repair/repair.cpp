@@ -550,10 +550,9 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
 
     // The independent check: the registry's exact compiler must find a map too.
     CompileOptions check = options.limits;  // without the progress display
+    // The checker's defaults, except that a verdict needs no explanation.
     check.parameters.clear();
-    check.variable_ordering.clear();
-    check.value_ordering.clear();
-    check.explanation_seconds = 0;
+    if (find_option(checker, "explain-seconds")) check.parameters.emplace("explain-seconds", "0");
     check.progress = nullptr;
     if (options.limits.time_limit_seconds > 0)
       check.time_limit_seconds =

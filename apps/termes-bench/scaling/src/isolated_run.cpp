@@ -93,7 +93,10 @@ void restart_peak_rss() {
     CompileOptions options;
     options.seed = request.seed;
     options.parameters = request.parameters;
-    options.explanation_seconds = request.explanation_seconds;
+    // The bench-wide explanation budget, for the compilers that explain (sat, exact); an
+    // explicit --set explain-seconds=... wins.
+    if (find_option(*request.compiler, "explain-seconds"))
+      options.parameters.emplace("explain-seconds", fmt::format("{}", request.explanation_seconds));
     if (request.warm_up) {
       // A fresh process pays once for lazy symbol binding, the allocator's first pages and
       // copy-on-write faults: a few hundred microseconds that would swamp the small sizes.

@@ -34,6 +34,10 @@ struct CompileProgress {
   double seconds = 0;
 };
 
+// What every compiler understands: limits, a seed, cancellation, progress, and its own
+// declared options by name. Settings that only some compilers have (orderings, an objective,
+// the SAT phases) are not fields here: each compiler declares them (Compiler::declared_options)
+// and run_compiler checks them, so that no compiler silently ignores a setting.
 struct CompileOptions {
   double time_limit_seconds = 0;  // 0: no limit
   // Resident memory of the whole process, in KiB, above which a compiler stops with
@@ -41,20 +45,33 @@ struct CompileOptions {
   std::uint64_t memory_limit_kb = 0;
   std::uint64_t node_limit = 0;   // 0: no limit (search nodes of search-based compilers)
   std::uint64_t seed = 1;         // for randomised choices (the SAT solver's random walks)
-  // Compiler-specific ordering names (see each compiler's documentation); empty: its default.
-  std::string variable_ordering;
-  std::string value_ordering;
-  // Compiler-specific parameters by name (`termes compile --set NAME=VALUE`), e.g.
-  // {"phases", "none"} for sat; each compiler lists the names it knows (parameter_names) and
-  // run_compiler refuses others.
+  // The compiler's own options by declared name (`termes compile --set NAME=VALUE`), e.g.
+  // {"phases", "none"} for sat; an option not given takes its declared default.
   std::map<std::string, std::string, std::less<>> parameters;
-  // Seconds that complete compilers may spend, after proving a structure unbuildable without a
-  // certificate, on shrinking the explanation to a small set of locations (0: no explanation).
-  double explanation_seconds = 10;
   const std::atomic<bool>* cancel = nullptr;  // set to true to stop as soon as possible
   // Called now and then (about every 0.2 s) by long compilations; may be empty.
   std::function<void(const CompileProgress&)> progress;
 };
+
+// One option a compiler declares: what the help shows and what run_compiler checks a value
+// against. A value is accepted if it is one of `values` or, with no list, if `check` accepts it.
+struct CompilerOption {
+  std::string name;           // as in `--set NAME=VALUE`, e.g. "variable-ordering"
+  std::string description;    // one line for the help, without the values
+  std::vector<std::string> values;  // the allowed values; empty: any value `check` accepts
+  std::string default_value;  // taken when the option is not given
+  // Without `values`: returns what is expected (e.g. "a non-negative number of seconds") if
+  // the value is refused, nothing if accepted. Empty: every value is accepted here (the
+  // compiler checks it itself, e.g. CaDiCaL's option names).
+  std::function<std::optional<std::string>(std::string_view)> check;
+  // What a value is called in messages ("unknown variable ordering 'x'"); empty: "value".
+  std::string value_noun;
+};
+
+// The one-line help of an option: its description, its values and its default.
+std::string option_help(const CompilerOption& option);
+// A check for CompilerOption::check: a non-negative number of seconds.
+std::optional<std::string> non_negative_seconds(std::string_view value);
 
 struct CompileStatistics {
   std::uint64_t nodes = 0;     // search nodes / removal steps
@@ -86,18 +103,24 @@ class Compiler {
   virtual bool is_complete() const = 0;
   // The structure is well formed (structure_problem is empty). Must not print or exit.
   virtual CompileResult compile(const Structure& structure, const CompileOptions& options) const = 0;
-  // The names CompileOptions::parameters may use, each with a one-line description of its
-  // values; none by default.
-  virtual std::vector<std::pair<std::string, std::string>> parameters() const { return {}; }
-  // Whether CompileOptions::variable_ordering and value_ordering mean anything to it (the CSP
-  // compilers); front ends refuse them for the others.
-  virtual bool takes_search_orderings() const { return false; }
+  // The options of this compiler (CompileOptions::parameters), none by default.
+  virtual const std::vector<CompilerOption>& declared_options() const;
 };
 
+// The declaration of `name` among the compiler's options, or nullptr.
+const CompilerOption* find_option(const Compiler& compiler, std::string_view name);
+// Throws std::invalid_argument, naming the compiler, the option and what is expected, unless
+// every option in `options.parameters` is declared by the compiler with an allowed value.
+void check_options(const Compiler& compiler, const CompileOptions& options);
+// The value of a declared option: the one given, or the declared default.
+std::string_view option_value(const CompileOptions& options, const CompilerOption& option);
+
 // Runs a compiler the way every front end and test does: refuses a malformed structure and
-// parameters the compiler does not know (std::invalid_argument), times the compiler, validates any map it returns with the shared
+// options the compiler does not declare or values it does not allow (check_options,
+// std::invalid_argument), times the compiler, validates any map it returns with the shared
 // validator (an invalid map is a bug: std::logic_error naming the first violation), and records
-// the process's peak memory.
+// the process's peak memory. A map in the result has passed the validator: callers need not
+// validate it again.
 CompileResult run_compiler(const Compiler& compiler, const Structure& structure,
                            const CompileOptions& options = {});
 

@@ -63,7 +63,7 @@ struct RepairOptions {
   // The implied face switch bounds of the encoding (on by default; a switch for measuring).
   bool face_switches = true;
   // Time limit, cancellation, progress and seed for the whole repair, the check by `checker`
-  // included. parameters and orderings are not used. Progress phases: "encoding", then
+  // included. Its compiler options (parameters) are not used. Progress phases: "encoding", then
   // "at least K changes needed; conflicts" (done: the solver's conflicts so far).
   CompileOptions limits;
 };

@@ -371,6 +371,49 @@ AcyclicityCheck acyclicity_check_named(std::string_view name) {
                                           name, join_names(acyclicity_check_names)));
 }
 
+namespace {
+
+std::vector<std::string> as_strings(std::span<const std::string_view> names) {
+  return {names.begin(), names.end()};
+}
+
+const CompilerOption& variable_ordering_option() {
+  static const CompilerOption option{
+      "variable-ordering", "the search's variable ordering (docs/compilers.md)",
+      as_strings(csp_variable_ordering_names), std::string(csp_variable_ordering_names[0]), {},
+      "variable ordering"};
+  return option;
+}
+
+const CompilerOption& value_ordering_option() {
+  static const CompilerOption option{
+      "value-ordering", "the search's value ordering (docs/compilers.md)",
+      as_strings(csp_value_ordering_names), std::string(csp_value_ordering_names[0]), {},
+      "value ordering"};
+  return option;
+}
+
+const CompilerOption& acyclicity_option() {
+  static const CompilerOption option{
+      "acyclicity",
+      "cycle-check: the paper's incremental cycle check; faces: the sat compiler's face "
+      "constraints",
+      as_strings(acyclicity_check_names), std::string(acyclicity_check_names[0]), {}, {}};
+  return option;
+}
+
+}  // namespace
+
+const std::vector<CompilerOption>& map_csp_options() {
+  static const std::vector<CompilerOption> options{
+      variable_ordering_option(), value_ordering_option(), acyclicity_option()};
+  return options;
+}
+
+AcyclicityCheck chosen_acyclicity_check(const CompileOptions& options) {
+  return acyclicity_check_named(option_value(options, acyclicity_option()));
+}
+
 MapCspModel::MapCspModel(const Structure& structure, AcyclicityCheck acyclicity,
                          StopCondition* building_limits)
     : structure_(structure),
@@ -537,15 +580,14 @@ constexpr std::array<csp::ValueOrder, csp_value_ordering_names.size()> value_ord
     csp::ValueOrder::least_constraining};
 
 // The order named `name` (empty: the first, the paper's).
+// The names were checked by run_compiler against the option's values, which are `names`.
 template <class Order, std::size_t count>
 Order order_named(std::string_view name, const std::array<std::string_view, count>& names,
-                  const std::array<Order, count>& orders, std::string_view what) {
-  if (name.empty()) return orders.front();
+                  const std::array<Order, count>& orders) {
   for (std::size_t k = 0; k < count; ++k)
     if (names[k] == name) return orders[k];
-  throw std::invalid_argument(fmt::format("unknown {} ordering '{}' for the CSP compilers; "
-                                          "expected one of: {}",
-                                          what, name, join_names(names)));
+  throw std::invalid_argument(fmt::format("unknown ordering '{}' for the CSP compilers; expected "
+                                          "one of: {}", name, join_names(names)));
 }
 
 void add_statistics(const MapCspModel& model, const csp::Statistics& search,
@@ -571,11 +613,10 @@ void add_statistics(const MapCspModel& model, const csp::Statistics& search,
 CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
                             StopCondition& clock, std::string_view compiler_label) {
   csp::SolveOptions solve;
-  // Names first, so that a wrong one is reported even when no search is needed.
-  solve.variable_order = order_named(options.variable_ordering, csp_variable_ordering_names,
-                                     variable_orders, "variable");
-  solve.value_order =
-      order_named(options.value_ordering, csp_value_ordering_names, value_orders, "value");
+  solve.variable_order = order_named(option_value(options, variable_ordering_option()),
+                                     csp_variable_ordering_names, variable_orders);
+  solve.value_order = order_named(option_value(options, value_ordering_option()),
+                                  csp_value_ordering_names, value_orders);
   CompileResult result;
   if (model.building_stopped()) {
     result.reason = fmt::format("{}: {} while building the model", compiler_label, clock.reason());

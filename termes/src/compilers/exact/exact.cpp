@@ -33,14 +33,6 @@ CompileResult unbuildable(const UnbuildabilityCertificate& certificate, const ch
 // what it was.
 constexpr std::size_t construction_choice_limit = 100'000;
 
-bool construction_objective(const CompileOptions& options) {
-  const auto it = options.parameters.find("objective");
-  if (it == options.parameters.end() || it->second == "construction") return true;
-  if (it->second == "any") return false;
-  throw std::invalid_argument(fmt::format(
-      "parameter objective: unknown value '{}' (expected construction or any)", it->second));
-}
-
 // A map found by one of exact's phases or candidates, named for the statistics ("chosen_NAME",
 // "estimated_steps_NAME").
 struct Candidate {
@@ -53,6 +45,22 @@ struct Candidate {
 // whose value orders and phases point edges away from the start, often build fastest.
 constexpr std::size_t csp_candidate_limit = 2'500;
 constexpr double csp_candidate_seconds = 0.1;
+
+const CompilerOption& objective_option() {
+  static const CompilerOption option{
+      "objective",
+      fmt::format("with construction, up to {} locations, the map robots are estimated to build "
+                  "fastest among those of the two greedy phases (and, up to {} locations, of "
+                  "location-csp, edge-csp and sat); any: the first map found",
+                  construction_choice_limit, csp_candidate_limit),
+      {"construction", "any"}, "construction", {}, {}};
+  return option;
+}
+
+bool construction_objective(const CompileOptions& options) {
+  return option_value(options, objective_option()) == "construction";
+}
+
 // The estimates use optimised probabilities up to csp_candidate_limit locations (100
 // projected-gradient steps: about 25 ms at 2,500 locations), uniform ones above.
 AssessmentOptions chooser_assessment() {
@@ -75,7 +83,8 @@ CompileOptions csp_candidate_options(const CompileOptions& options, StopConditio
   o.cancel = options.cancel;
   o.memory_limit_kb = options.memory_limit_kb;
   o.time_limit_seconds = csp_candidate_seconds;
-  o.explanation_seconds = 0;  // only a map is wanted here
+  // No explain-seconds: the sat candidate runs only where a greedy phase found a map, so it
+  // never proves "unbuildable" and never explains.
   if (options.time_limit_seconds > 0)
     o.time_limit_seconds = std::max(1e-3, std::min(o.time_limit_seconds,
                                                    clock.remaining_seconds() / 4));
@@ -130,16 +139,13 @@ class ExactCompiler final : public Compiler {
            "SAT solver CaDiCaL (as sat); complete";
   }
   bool is_complete() const override { return true; }
-  std::vector<std::pair<std::string, std::string>> parameters() const override {
-    auto parameters = sat_parameters();
-    parameters.emplace_back(
-        "objective",
-        fmt::format("construction (default) or any: with construction, up to {} locations, the "
-                    "map robots are estimated to build fastest among those of the two greedy "
-                    "phases (and, up to {} locations, of location-csp, edge-csp and sat); "
-                    "any: the first map found",
-                    construction_choice_limit, csp_candidate_limit));
-    return parameters;
+  const std::vector<CompilerOption>& declared_options() const override {
+    static const std::vector<CompilerOption> options = [] {
+      std::vector<CompilerOption> all = sat_options();
+      all.push_back(objective_option());
+      return all;
+    }();
+    return options;
   }
 
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {

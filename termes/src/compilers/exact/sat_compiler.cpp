@@ -15,30 +15,31 @@
 
 namespace termes {
 
-std::vector<std::pair<std::string, std::string>> sat_parameters() {
-  return {{"phases", "away-from-start (default), hints or none: the value tried first per edge"},
-          {"implied", "switches (default), both-ways or none: implied constraints per face"},
-          {"blocks", "off (default) or on: no directed eight-cycle around any inner location"},
-          {"configuration", "default, plain, sat or unsat: CaDiCaL's configuration"},
-          {"cadical", "comma-separated CaDiCaL options NAME=VALUE, e.g. elim=0,probe=0"}};
+const std::vector<CompilerOption>& sat_options() {
+  static const std::vector<CompilerOption> options{
+      {"phases", "the value tried first per edge", {"away-from-start", "hints", "none"},
+       "away-from-start", {}, {}},
+      {"implied", "implied constraints per face",
+       {"switches", "both-ways", "large-faces", "traversable-faces", "none"}, "switches", {}, {}},
+      {"blocks", "no directed eight-cycle around any inner location", {"off", "on"}, "off", {},
+       {}},
+      {"configuration", "CaDiCaL's configuration", {"default", "plain", "sat", "unsat"},
+       "default", {}, {}},
+      // CaDiCaL alone knows its option names: apply_cadical_options checks them.
+      {"cadical", "comma-separated CaDiCaL options NAME=VALUE, e.g. elim=0,probe=0", {}, "", {},
+       {}},
+      {"explain-seconds",
+       "seconds for shrinking the reason of 'unbuildable' to a small set of conflicting "
+       "locations; 0: no shrinking",
+       {}, "10", non_negative_seconds, {}}};
+  return options;
 }
 
 namespace {
 
-std::string parameter(const CompileOptions& options, std::string_view name,
-                      std::string_view fallback, std::initializer_list<std::string_view> allowed) {
-  const auto it = options.parameters.find(name);
-  if (it == options.parameters.end()) return std::string(fallback);
-  if (allowed.size() != 0 && std::find(allowed.begin(), allowed.end(), it->second) == allowed.end()) {
-    std::string names;
-    for (const auto a : allowed) {
-      if (!names.empty()) names += ", ";
-      names += a;
-    }
-    throw std::invalid_argument(
-        fmt::format("parameter {}: unknown value '{}' (expected {})", name, it->second, names));
-  }
-  return it->second;
+std::string_view sat_option(const CompileOptions& options, std::string_view name) {
+  return option_value(options, *std::find_if(sat_options().begin(), sat_options().end(),
+                                             [&](const CompilerOption& o) { return o.name == name; }));
 }
 
 void apply_cadical_options(SatSolver& solver, const std::string& list) {
@@ -98,14 +99,12 @@ void set_hint_phases(const Structure& s, const MapSatEncoding& encoding, SatSolv
 }
 
 MapSatEncodingOptions encoding_options(const CompileOptions& options) {
-  const std::string implied =
-      parameter(options, "implied", "switches",
-                {"switches", "both-ways", "large-faces", "traversable-faces", "none"});
+  const std::string_view implied = sat_option(options, "implied");
   MapSatEncodingOptions encoding;
   encoding.face_switches = implied != "none";
   encoding.face_switches_on_squares = implied != "large-faces";
   encoding.traversable_faces = implied == "traversable-faces";
-  encoding.block_cycles = parameter(options, "blocks", "off", {"off", "on"}) == "on";
+  encoding.block_cycles = sat_option(options, "blocks") == "on";
   encoding.face_switches_both_ways = implied == "both-ways";
   return encoding;
 }
@@ -118,9 +117,7 @@ class SatCompiler final : public Compiler {
            "where the start or an exit is inside; complete";
   }
   bool is_complete() const override { return true; }
-  std::vector<std::pair<std::string, std::string>> parameters() const override {
-    return sat_parameters();
-  }
+  const std::vector<CompilerOption>& declared_options() const override { return sat_options(); }
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
     StopCondition clock(options);
     return compile_with_face_encoding(structure, options, clock);
@@ -177,19 +174,17 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
     result.statistics.extra.emplace_back("decided_by_certificate", 1);
     return result;
   }
-  const std::string phases =
-      parameter(options, "phases", "away-from-start", {"away-from-start", "hints", "none"});
+  const std::string_view phases = sat_option(options, "phases");
   const auto encode_begin = std::chrono::steady_clock::now();
   clock.report("encoding", 0, 0);
   MapSatEncoding encoding(structure, encoding_options(options));
   // Owned through a pointer so that it can be freed before an explanation builds its own.
   auto solver = std::make_unique<SatSolver>(&clock);
-  solver->configure(parameter(options, "configuration", "default",
-                             {"default", "plain", "sat", "unsat"}));
+  solver->configure(std::string(sat_option(options, "configuration")));
   // The seed of CaDiCaL's random choices (its random walks when it rephases): seed S is
   // CaDiCaL's seed S - 1, so that the default seed 1 is CaDiCaL's own default 0.
   solver->set_option("seed", static_cast<int>((options.seed - 1) % (std::uint64_t{1} << 31)));
-  apply_cadical_options(*solver, parameter(options, "cadical", "", {}));
+  apply_cadical_options(*solver, std::string(sat_option(options, "cadical")));
   solver->reserve(encoding.variable_count());
   if (!encoding.write(*solver, &clock)) {
     result.status = CompileStatus::undecided;
@@ -250,9 +245,10 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
     // The explanation's solver, with a selector per location, needs more memory than this
     // one (at 10^6 locations about 1.4 times): free this one first.
     solver.reset();
-    if (options.explanation_seconds > 0) {
+    if (const double explain_seconds = std::stod(std::string(sat_option(options, "explain-seconds")));
+        explain_seconds > 0) {
       CompileOptions budget = options;
-      budget.time_limit_seconds = options.explanation_seconds;
+      budget.time_limit_seconds = explain_seconds;
       if (options.time_limit_seconds > 0)
         budget.time_limit_seconds = std::min(
             budget.time_limit_seconds, options.time_limit_seconds - clock.elapsed_seconds());

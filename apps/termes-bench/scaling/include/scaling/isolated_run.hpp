@@ -33,7 +33,8 @@ struct RunRequest {
   double holes = 0.05;       // terrain only
   std::uint32_t exits = 1;   // terrain only
   std::map<std::string, std::string, std::less<>> parameters;  // CompileOptions::parameters
-  // CompileOptions::explanation_seconds: 0 by default, so that a run measures the decision.
+  // The option "explain-seconds" of the compilers that declare it: 0 by default, so that a run
+  // measures the decision.
   double explanation_seconds = 0;
 };
 

@@ -30,7 +30,7 @@
 
 namespace termes {
 
-// Variable orderings of both CSP compilers, selected by CompileOptions::variable_ordering:
+// Variable orderings of both CSP compilers, selected by their option "variable-ordering":
 //  "closest-to-start"   (default, the paper's, Sec. 4) the unfixed variable closest to the start:
 //                       smallest breadth-first distance over the 4-adjacency of locations
 //                       (Edge-CSP: sum of the distances of the two endpoints; Location-CSP: the
@@ -43,7 +43,7 @@ namespace termes {
 //  "domain-over-degree" csp::VariableOrder::domain_over_degree (dom/deg, ties by lower index).
 inline constexpr std::array<std::string_view, 4> csp_variable_ordering_names{
     "closest-to-start", "input", "smallest-domain", "domain-over-degree"};
-// Value orderings, selected by CompileOptions::value_ordering:
+// Value orderings, selected by the option "value-ordering":
 //  "away-from-start"    (default, the paper's) first the values directing the fewest edges toward
 //                       the start (from a location to a neighbour with smaller distance); ties
 //                       by the smaller value.
@@ -109,6 +109,8 @@ enum class AcyclicityCheck { cycle_check, faces };
 inline constexpr std::array<std::string_view, 2> acyclicity_check_names{"cycle-check", "faces"};
 // The check named `name` (empty: cycle_check); throws std::invalid_argument for others.
 AcyclicityCheck acyclicity_check_named(std::string_view name);
+// The check chosen by the option "acyclicity" (map_csp_options).
+AcyclicityCheck chosen_acyclicity_check(const CompileOptions& options);
 
 struct DirectedEdge {
   Index from = no_index;
@@ -194,12 +196,16 @@ class MapCspModel {
 // the start reaches every location and every location reaches an exit, along traversable edges.
 bool properties_3_and_4_hold(const Structure& structure, std::span<const DirectionMask> outgoing);
 
-// Runs the search on a model (forward checking, one child per value, orderings chosen by
-// options.variable_ordering / value_ordering; limits, cancellation and progress from options) and
+// The options both CSP compilers declare: "variable-ordering", "value-ordering" (the names
+// above, the first by default) and "acyclicity" (acyclicity_check_names).
+const std::vector<CompilerOption>& map_csp_options();
+
+// Runs the search on a model (forward checking, one child per value, orderings chosen by the
+// options "variable-ordering" and "value-ordering" of map_csp_options; limits, cancellation and progress from options) and
 // reports a map, "unbuildable" when the search space is exhausted (with the reason), or
 // "undecided" when a limit stopped it. `clock` was started before the model was built: the time
 // limit covers both. `compiler_label` names the model in reasons, e.g. "Edge-CSP (Sec. 4)".
-// Throws std::invalid_argument for an unknown ordering name.
+// The option values were checked by run_compiler (check_options).
 CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
                             StopCondition& clock, std::string_view compiler_label);
 
@@ -214,19 +220,12 @@ class MapCspCompiler final : public Compiler {
   std::string name() const override { return name_; }
   std::string description() const override { return description_; }
   bool is_complete() const override { return true; }
-  bool takes_search_orderings() const override { return true; }
-  std::vector<std::pair<std::string, std::string>> parameters() const override {
-    return {{"acyclicity", "cycle-check (default, the paper's incremental cycle check) or faces "
-                           "(the sat compiler's face constraints)"}};
+  const std::vector<CompilerOption>& declared_options() const override {
+    return map_csp_options();
   }
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
     StopCondition clock(options);  // started before the model is built: the limit covers it
-    const auto chosen = options.parameters.find("acyclicity");
-    Model model(structure,
-                acyclicity_check_named(chosen == options.parameters.end()
-                                           ? std::string_view{}
-                                           : std::string_view{chosen->second}),
-                &clock);
+    Model model(structure, chosen_acyclicity_check(options), &clock);
     return solve_map_csp(model, options, clock, label_);
   }
 

@@ -26,7 +26,7 @@ class SatSolver;
 // "sat" in the registry.
 std::unique_ptr<Compiler> make_sat_compiler();
 
-// The parameters (CompileOptions::parameters) of sat, also accepted by exact:
+// The options (CompileOptions::parameters) of sat, also declared by exact:
 //   phases    away-from-start (default): each edge first tried pointing from the end nearer the
 //             start (breadth-first along traversable steps, minus the distance to the nearest
 //             exit) to the other; hints: the caller's partial removal order where it says
@@ -34,7 +34,9 @@ std::unique_ptr<Compiler> make_sat_compiler();
 //   implied   switches (default): fact "at most k rising angles per face" (k exits); both-ways:
 //             the same for falling angles too; none: only the faces' cycle clauses
 //   cadical   comma-separated CaDiCaL options, e.g. elim=0,probe=0
-std::vector<std::pair<std::string, std::string>> sat_parameters();
+//   explain-seconds  after proving "unbuildable", the seconds for shrinking the reason to a
+//             small set of conflicting locations (default 10; 0: none)
+const std::vector<CompilerOption>& sat_options();
 
 // What another phase already knows, to steer the solver (never to restrict it).
 struct SatHints {
