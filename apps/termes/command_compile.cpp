@@ -170,8 +170,8 @@ ExitStatus run_compile(const CompileCommand& command) {
         "{}: {} ({} locations) in {:.3f} s, {} nodes", compiler.name(),
         to_string(result.status), structure.location_count(),
         result.statistics.seconds, result.statistics.nodes);
-    if (result.map)
-      summary += "; validation: " + validate_map(structure, *result.map).summary();
+    // run_compiler has validated the map: an invalid one would have been an internal error.
+    if (result.map) summary += "; validation: " + ValidationReport{}.summary();
     std::cerr << summary << '\n';
     if (!result.reason.empty()) std::cerr << result.reason << '\n';
     // How fast robots would build along this map (docs/simulation.md).

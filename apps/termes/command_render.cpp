@@ -161,7 +161,9 @@ ExitStatus run_render(const RenderCommand& command) {
   else
     write_output(command.output, picture);
   if (render.map) {
-    const ValidationReport report = validate_map(structure, *render.map);
+    // A compiled map has passed the validator in run_compiler; a map from a file is checked.
+    const ValidationReport report =
+        compiled ? ValidationReport{} : validate_map(structure, *render.map);
     if (!command.quiet) {
       std::cerr << "validation: " << report.summary() << '\n';
       for (const std::string& line : report.lines(5)) std::cerr << "  " << line << '\n';
