@@ -17,6 +17,23 @@ namespace termes {
 void CompilerRegistry::add(std::unique_ptr<Compiler> compiler) {
   if (find(compiler->name()))
     throw std::logic_error("compiler registered twice: " + compiler->name());
+  // A declaration the help would show wrongly, or a default that check_options would refuse,
+  // is a bug of the compiler: found at registration rather than by a user.
+  const std::vector<CompilerOption>& options = compiler->declared_options();
+  for (std::size_t k = 0; k < options.size(); ++k) {
+    const CompilerOption& option = options[k];
+    for (std::size_t j = 0; j < k; ++j)
+      if (options[j].name == option.name)
+        throw std::logic_error(compiler->name() + " declares the option " + option.name + " twice");
+    CompileOptions with_default;
+    with_default.parameters.emplace(option.name, option.default_value);
+    try {
+      check_options(*compiler, with_default);
+    } catch (const std::invalid_argument& e) {
+      throw std::logic_error(compiler->name() + ": the default of " + option.name +
+                             " is refused: " + e.what());
+    }
+  }
   compilers_.push_back(std::move(compiler));
 }
 

@@ -14,6 +14,8 @@ namespace termes {
 
 class CompilerRegistry {
  public:
+  // Throws std::logic_error for a second compiler of the same name, or declared options with
+  // the same name or a default they do not allow.
   void add(std::unique_ptr<Compiler> compiler);
   const Compiler* find(std::string_view name) const;  // nullptr if unknown
   std::vector<const Compiler*> compilers() const;     // in registration order
