@@ -377,19 +377,19 @@ std::vector<std::string> as_strings(std::span<const std::string_view> names) {
   return {names.begin(), names.end()};
 }
 
+// "KIND-ordering": one of `names`, the first (the paper's) by default.
+CompilerOption ordering_option(const std::string& kind, std::span<const std::string_view> names) {
+  return {kind + "-ordering", "the search's " + kind + " ordering (docs/compilers.md)",
+          as_strings(names), std::string(names.front()), {}, kind + " ordering"};
+}
+
 const CompilerOption& variable_ordering_option() {
-  static const CompilerOption option{
-      "variable-ordering", "the search's variable ordering (docs/compilers.md)",
-      as_strings(csp_variable_ordering_names), std::string(csp_variable_ordering_names[0]), {},
-      "variable ordering"};
+  static const CompilerOption option = ordering_option("variable", csp_variable_ordering_names);
   return option;
 }
 
 const CompilerOption& value_ordering_option() {
-  static const CompilerOption option{
-      "value-ordering", "the search's value ordering (docs/compilers.md)",
-      as_strings(csp_value_ordering_names), std::string(csp_value_ordering_names[0]), {},
-      "value ordering"};
+  static const CompilerOption option = ordering_option("value", csp_value_ordering_names);
   return option;
 }
 
