@@ -19,7 +19,9 @@ class ProgressLine {
   // enabled: false draws nothing (not a terminal, or --quiet).
   explicit ProgressLine(bool enabled) : enabled_(enabled) {}
   // Enabled on a terminal unless `quiet`.
-  static ProgressLine on_terminal(bool quiet) { return ProgressLine(!quiet && stderr_is_terminal()); }
+  static ProgressLine on_terminal(bool quiet) {
+    return ProgressLine(!quiet && stderr_is_terminal());
+  }
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
   ProgressLine(ProgressLine&&) = default;

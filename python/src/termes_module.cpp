@@ -345,7 +345,8 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
   // where the compiler does not declare them (explanation_seconds, with a default, is passed
   // only where it is declared).
   options.parameters = std::move(parameters);
-  if (!variable_ordering.empty()) options.parameters.emplace("variable-ordering", variable_ordering);
+  if (!variable_ordering.empty())
+    options.parameters.emplace("variable-ordering", variable_ordering);
   if (!value_ordering.empty()) options.parameters.emplace("value-ordering", value_ordering);
   if (find_option(compiler, "explain-seconds"))
     options.parameters.emplace("explain-seconds", fmt::format("{}", explanation_seconds));

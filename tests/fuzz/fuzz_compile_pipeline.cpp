@@ -67,8 +67,8 @@ std::optional<Structure> decode_structure(Bytes& bytes) {
 }
 
 // Two bytes choose the compiler parameters: each known parameter a value from its documented
-// list (sat_options() in termes/src/compilers/exact/sat_compiler.cpp, acyclicity_check_names, the CSP
-// orderings), only for the compilers that declare it.
+// list (sat_options() in termes/src/compilers/exact/sat_compiler.cpp, acyclicity_check_names,
+// the CSP orderings), only for the compilers that declare it.
 struct ParameterChoice {
   std::uint16_t bits = 0;
   std::string_view pick(unsigned shift, std::initializer_list<std::string_view> values) const {

@@ -37,9 +37,11 @@ const std::vector<CompilerOption>& sat_options() {
 
 namespace {
 
+// The value of one of sat_options, by name.
 std::string_view sat_option(const CompileOptions& options, std::string_view name) {
-  return option_value(options, *std::find_if(sat_options().begin(), sat_options().end(),
-                                             [&](const CompilerOption& o) { return o.name == name; }));
+  const auto& declared = sat_options();
+  const auto named = [&](const CompilerOption& o) { return o.name == name; };
+  return option_value(options, *std::find_if(declared.begin(), declared.end(), named));
 }
 
 void apply_cadical_options(SatSolver& solver, const std::string& list) {
@@ -245,8 +247,9 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
     // The explanation's solver, with a selector per location, needs more memory than this
     // one (at 10^6 locations about 1.4 times): free this one first.
     solver.reset();
-    if (const double explain_seconds = std::stod(std::string(sat_option(options, "explain-seconds")));
-        explain_seconds > 0) {
+    // Checked by run_compiler (non_negative_seconds).
+    const double explain_seconds = std::stod(std::string(sat_option(options, "explain-seconds")));
+    if (explain_seconds > 0) {
       CompileOptions budget = options;
       budget.time_limit_seconds = explain_seconds;
       if (options.time_limit_seconds > 0)

@@ -201,10 +201,11 @@ bool properties_3_and_4_hold(const Structure& structure, std::span<const Directi
 const std::vector<CompilerOption>& map_csp_options();
 
 // Runs the search on a model (forward checking, one child per value, orderings chosen by the
-// options "variable-ordering" and "value-ordering" of map_csp_options; limits, cancellation and progress from options) and
-// reports a map, "unbuildable" when the search space is exhausted (with the reason), or
-// "undecided" when a limit stopped it. `clock` was started before the model was built: the time
-// limit covers both. `compiler_label` names the model in reasons, e.g. "Edge-CSP (Sec. 4)".
+// options "variable-ordering" and "value-ordering" of map_csp_options; limits, cancellation and
+// progress from options) and reports a map, "unbuildable" when the search space is exhausted
+// (with the reason), or "undecided" when a limit stopped it. `clock` was started before the
+// model was built: the time limit covers both. `compiler_label` names the model in reasons,
+// e.g. "Edge-CSP (Sec. 4)".
 // The option values were checked by run_compiler (check_options).
 CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
                             StopCondition& clock, std::string_view compiler_label);
