@@ -6,14 +6,6 @@
 
 namespace termes {
 
-Direction direction_between(const Structure& structure, Index from, Index to) {
-  // Rows first: in a one-column grid the south neighbour is also at index + 1.
-  const Index cols = structure.cols();
-  if (to == from + cols) return Direction::south;
-  if (from == to + cols) return Direction::north;
-  return to > from ? Direction::east : Direction::west;
-}
-
 DynamicTopologicalOrder::DynamicTopologicalOrder(const Structure& structure,
                                                  std::span<const Index> initial_order)
     : structure_(structure),

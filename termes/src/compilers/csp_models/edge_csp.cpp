@@ -30,7 +30,7 @@ class SinkSourceCondition final : public csp::PartialConstraint {
 
  private:
   bool satisfiable_at(const csp::DomainView& domains, Index location) const {
-    const LocationNeighbourhood& here = neighbourhoods_[location];
+    const Neighbourhood& here = neighbourhoods_[location];
     DirectionMask can_be_incoming = 0, can_be_outgoing = 0;
     for (const Direction d : all_directions) {
       if (!(here.traversable & direction_bit(d))) continue;
@@ -43,7 +43,7 @@ class SinkSourceCondition final : public csp::PartialConstraint {
   }
 
   const EdgeCspModel& model_;
-  std::vector<LocationNeighbourhood> neighbourhoods_;  // per cell
+  std::vector<Neighbourhood> neighbourhoods_;  // per cell
 };
 
 // The values an edge between a (west/north) and b may take: edges at the start point out of it,

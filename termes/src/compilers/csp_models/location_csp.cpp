@@ -13,7 +13,7 @@ LocationCspModel::LocationCspModel(const Structure& structure, AcyclicityCheck a
   for (Index v = 0; v < structure.cell_count(); ++v) {
     if (!structure.is_location(v)) continue;
     if (stop_building()) return;
-    const LocationNeighbourhood here = neighbourhood(structure, v);
+    const Neighbourhood here = neighbourhood(structure, v);
     const std::vector<DirectionMask> choices = locally_valid_choices(here);
     if (choices.empty()) {
       mark_unbuildable(explain_no_valid_choice(structure, v, here));

@@ -25,27 +25,14 @@ std::string join_names(std::span<const std::string_view> names) {
 
 // ---- Local conditions ----
 
-LocationNeighbourhood neighbourhood(const Structure& structure, Index location) {
-  LocationNeighbourhood result;
-  result.is_start = structure.is_start(location);
-  result.is_exit = structure.is_exit(location);
-  for (const Direction d : all_directions) {
-    const Index n = structure.neighbour(location, d);
-    if (n == no_index) continue;
-    result.present |= direction_bit(d);
-    if (structure.traversable(location, n)) result.traversable |= direction_bit(d);
-  }
-  return result;
-}
-
-bool sink_source_satisfiable(const LocationNeighbourhood& location,
+bool sink_source_satisfiable(const Neighbourhood& location,
                              DirectionMask can_be_incoming, DirectionMask can_be_outgoing) {
   const bool incoming_ok = location.is_start || (can_be_incoming & location.traversable) != 0;
   const bool outgoing_ok = location.is_exit || (can_be_outgoing & location.traversable) != 0;
   return incoming_ok && outgoing_ok;
 }
 
-bool locally_valid(const LocationNeighbourhood& here, DirectionMask outgoing) {
+bool locally_valid(const Neighbourhood& here, DirectionMask outgoing) {
   if ((outgoing & ~here.present) != 0) return false;
   const auto incoming = static_cast<DirectionMask>(here.present & ~outgoing);
   if (here.is_start && incoming != 0) return false;  // Property 5
@@ -53,7 +40,7 @@ bool locally_valid(const LocationNeighbourhood& here, DirectionMask outgoing) {
   return !has_opposing_inputs(incoming) && sink_source_satisfiable(here, incoming, outgoing);
 }
 
-std::vector<DirectionMask> locally_valid_choices(const LocationNeighbourhood& location) {
+std::vector<DirectionMask> locally_valid_choices(const Neighbourhood& location) {
   std::vector<DirectionMask> choices;
   for (DirectionMask outgoing = 0; outgoing < 16; ++outgoing)
     if (locally_valid(location, outgoing)) choices.push_back(outgoing);
@@ -61,7 +48,7 @@ std::vector<DirectionMask> locally_valid_choices(const LocationNeighbourhood& lo
 }
 
 std::string explain_no_valid_choice(const Structure& s, Index location,
-                                    const LocationNeighbourhood& here) {
+                                    const Neighbourhood& here) {
   const std::string cell = format_cell(s, location);
   if (here.is_exit && has_opposing_inputs(here.present))
     return fmt::format("the exit {} has neighbours on opposite sides, so it would receive inputs "
@@ -77,66 +64,39 @@ std::string explain_no_valid_choice(const Structure& s, Index location,
 }
 
 std::vector<std::uint32_t> start_distances(const Structure& structure) {
-  constexpr std::uint32_t unseen = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint32_t> distance(structure.cell_count(), unseen);
-  std::vector<Index> queue;
-  queue.reserve(structure.location_count());
+  const LocationGraph adjacent_locations(structure);
+  std::vector<std::uint32_t> distance(structure.cell_count(), unreached_distance);
+  BreadthFirstSearcher searcher(structure.cell_count());
   std::uint32_t next_base = 0;  // distance of the next component's root
   const auto search_from = [&](Index root) {
-    const std::size_t head_begin = queue.size();
     distance[root] = next_base;
-    queue.push_back(root);
-    for (std::size_t head = head_begin; head < queue.size(); ++head) {
-      const Index v = queue[head];
-      next_base = std::max(next_base, distance[v] + 1);
-      for (const Direction d : all_directions) {
-        const Index n = structure.neighbour(v, d);
-        if (n != no_index && distance[n] == unseen) {
-          distance[n] = distance[v] + 1;
-          queue.push_back(n);
-        }
-      }
-    }
+    searcher.search(adjacent_locations, root, [&](Index parent, Index child) {
+      distance[child] = distance[parent] + 1;
+    });
+    for (const Index v : searcher.discovered()) next_base = std::max(next_base, distance[v] + 1);
   };
   search_from(structure.start());
   for (Index i = 0; i < structure.cell_count(); ++i)
-    if (structure.is_location(i) && distance[i] == unseen) search_from(i);
+    if (structure.is_location(i) && distance[i] == unreached_distance) search_from(i);
   for (Index i = 0; i < structure.cell_count(); ++i)
     if (!structure.is_location(i)) distance[i] = no_index;
   return distance;
 }
 
 bool properties_3_and_4_hold(const Structure& structure, std::span<const DirectionMask> outgoing) {
-  std::vector<std::uint8_t> seen(structure.cell_count(), 0);
-  std::vector<Index> queue;
-  queue.reserve(structure.location_count());
-  // `follows(v, d, n)`: the search may step from v to its neighbour n in direction d.
-  const auto count_reached = [&](auto&& follows) {
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const Index v = queue[head];
-      for (const Direction d : all_directions) {
-        const Index n = structure.neighbour(v, d);
-        if (n != no_index && !seen[n] && structure.traversable(v, n) && follows(v, d, n)) {
-          seen[n] = 1;
-          queue.push_back(n);
-        }
-      }
-    }
-    return queue.size();
+  const auto count = [](const std::vector<std::uint8_t>& reached) {
+    return static_cast<std::size_t>(std::count(reached.begin(), reached.end(), 1));
   };
   // Property 4: forward from the start.
-  queue.push_back(structure.start());
-  seen[structure.start()] = 1;
-  const std::size_t reached_from_start = count_reached(
-      [&](Index v, Direction d, Index) { return (outgoing[v] & direction_bit(d)) != 0; });
-  if (reached_from_start != structure.location_count()) return false;
+  const LocationGraph forward(structure, AnyLocation{}, [&](Index v, Direction d, Index n) {
+    return (outgoing[v] & direction_bit(d)) != 0 && structure.traversable(v, n);
+  });
+  if (count(reachable_from(forward, structure.start())) != structure.location_count()) return false;
   // Property 3: backward from the exits.
-  std::fill(seen.begin(), seen.end(), 0);
-  queue.clear();
-  for (const Index e : structure.exits()) queue.push_back(e), seen[e] = 1;
-  const std::size_t reaching_an_exit = count_reached(
-      [&](Index, Direction d, Index n) { return (outgoing[n] & direction_bit(opposite(d))) != 0; });
-  return reaching_an_exit == structure.location_count();
+  const LocationGraph backward(structure, AnyLocation{}, [&](Index v, Direction d, Index n) {
+    return (outgoing[n] & direction_bit(opposite(d))) != 0 && structure.traversable(v, n);
+  });
+  return count(reachable_from(backward, structure.exits())) == structure.location_count();
 }
 
 // ---- The shared model ----
@@ -243,8 +203,7 @@ class NoCyclePropagator final : public EdgeByEdgePropagator {
   bool prune_squares_of(csp::Pruner& pruner, const DirectedEdge& edge) {
     const Structure& s = model().structure();
     const Direction along = direction_between(s, edge.from, edge.to);
-    const auto perpendicular = static_cast<Direction>((static_cast<unsigned>(along) + 1) & 3u);
-    for (const Direction side : {perpendicular, opposite(perpendicular)}) {
+    for (const Direction side : {clockwise(along), opposite(clockwise(along))}) {
       const Index u2 = s.neighbour(edge.from, side), v2 = s.neighbour(edge.to, side);
       if (u2 == no_index || v2 == no_index) continue;
       // The rest of the cycle: each edge as its tail and the direction from it to its head.
@@ -393,7 +352,7 @@ void MapCspModel::mark_unbuildable(std::string reason) {
 bool MapCspModel::check_local_validity() {
   for (Index v = 0; v < structure_.cell_count(); ++v) {
     if (!structure_.is_location(v)) continue;
-    const LocationNeighbourhood here = neighbourhood(structure_, v);
+    const Neighbourhood here = neighbourhood(structure_, v);
     if (locally_valid_choices(here).empty()) {
       mark_unbuildable(explain_no_valid_choice(structure_, v, here));
       return false;

@@ -17,18 +17,10 @@
 #include <span>
 #include <vector>
 
+#include "termes/model/grid.hpp"
 #include "termes/model/structure.hpp"
 
 namespace termes {
-
-// A set of directions as bits (1 << Direction).
-using DirectionMask = std::uint8_t;
-constexpr DirectionMask direction_bit(Direction d) {
-  return static_cast<DirectionMask>(1u << static_cast<unsigned>(d));
-}
-
-// The direction in which `to` lies from its 4-adjacent cell `from` (precondition: adjacent).
-Direction direction_between(const Structure& structure, Index from, Index to);
 
 class DynamicTopologicalOrder {
  public:

@@ -25,6 +25,7 @@
 #include "csp/csp.hpp"
 #include "termes/compilers/compiler.hpp"
 #include "termes/compilers/csp_models/dynamic_topological_order.hpp"
+#include "termes/model/grid.hpp"
 #include "termes/model/map.hpp"
 #include "termes/model/structure.hpp"
 
@@ -55,15 +56,7 @@ inline constexpr std::array<std::string_view, 4> csp_value_ordering_names{
 // "a, b, c" for help texts and error messages.
 std::string join_names(std::span<const std::string_view> names);
 
-// ---- Local conditions at one location ----
-
-struct LocationNeighbourhood {
-  DirectionMask present = 0;      // directions in which a neighbouring location exists
-  DirectionMask traversable = 0;  // those whose step is traversable (heights differ by <= 1)
-  bool is_start = false;
-  bool is_exit = false;
-};
-LocationNeighbourhood neighbourhood(const Structure& structure, Index location);
+// ---- Local conditions at one location (given its Neighbourhood, termes/model/grid.hpp) ----
 
 // Property 2: inputs from both west and east, or from both north and south.
 constexpr bool has_opposing_inputs(DirectionMask incoming) {
@@ -76,19 +69,19 @@ constexpr bool has_opposing_inputs(DirectionMask incoming) {
 // The sink/source condition (fact 4 of docs/compilers.md): a location other than the start needs a traversable
 // incoming edge, one other than an exit a traversable outgoing edge. Given the directions whose
 // edge can (still) be incoming and outgoing, true iff the condition can still be met.
-bool sink_source_satisfiable(const LocationNeighbourhood& location,
+bool sink_source_satisfiable(const Neighbourhood& location,
                              DirectionMask can_be_incoming, DirectionMask can_be_outgoing);
 
 // Whether `outgoing` (the other edges pointing in) is a valid choice at this location alone:
 // Property 2, the sink/source condition, and Property 5 (the start all out, an exit all in).
 // Location-CSP's domains are the valid choices; both models refuse a location without any
 // before searching (Edge-CSP would otherwise only notice once every edge there is assigned).
-bool locally_valid(const LocationNeighbourhood& location, DirectionMask outgoing);
+bool locally_valid(const Neighbourhood& location, DirectionMask outgoing);
 // The locally valid choices at a location, ascending.
-std::vector<DirectionMask> locally_valid_choices(const LocationNeighbourhood& location);
+std::vector<DirectionMask> locally_valid_choices(const Neighbourhood& location);
 // Why a location has no locally valid choice, naming it, as precisely as the cheap cases allow.
 std::string explain_no_valid_choice(const Structure& structure, Index location,
-                                    const LocationNeighbourhood& here);
+                                    const Neighbourhood& here);
 
 // Breadth-first distance from the start over the 4-adjacency of locations, per cell (no_index
 // for cells without a location). Locations not connected to the start get distances after all
