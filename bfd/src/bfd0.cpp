@@ -9,12 +9,12 @@ BreadthFirstConnectivity::BreadthFirstConnectivity(const DisassemblyState& state
 bool BreadthFirstConnectivity::unremoved_part_connected() {
   const Index start = state_.structure().start();
   return state_.is_unremoved_location(start) &&
-         searcher_.search(UnremovedTraversableGraph(state_), start) == state_.remaining();
+         searcher_.search(unremoved_traversable_graph(state_), start) == state_.remaining();
 }
 
-bool BreadthFirstConnectivity::keeps_connected(const Neighbourhood& candidate) {
+bool BreadthFirstConnectivity::keeps_connected(const RemovalNeighbourhood& candidate) {
   const std::size_t reached = searcher_.search(
-      UnremovedTraversableGraph(state_, candidate.location), state_.structure().start());
+      unremoved_traversable_graph(state_, candidate.location), state_.structure().start());
   ++searches_;
   vertices_visited_ += reached;
   return reached + 1 == state_.remaining();

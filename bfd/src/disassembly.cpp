@@ -24,7 +24,7 @@ DisassemblyState::DisassemblyState(const Structure& structure)
 
 void DisassemblyState::remove(Index v) { remove(neighbourhood(*this, v)); }
 
-void DisassemblyState::remove(const Neighbourhood& v) {
+void DisassemblyState::remove(const RemovalNeighbourhood& v) {
   const unsigned removed_neighbours = v.removed();
   for (unsigned d = 0; d < 4; ++d)
     if (removed_neighbours & (1u << d)) map_.set_edge(v.location, v.neighbours[d]);
@@ -36,7 +36,7 @@ void DisassemblyState::remove(const Neighbourhood& v) {
 void DisassemblyState::restore_last() {
   const Index v = order_.back();
   order_.pop_back();
-  const Neighbourhood around = neighbourhood(*this, v);
+  const RemovalNeighbourhood around = neighbourhood(*this, v);
   const unsigned removed_neighbours = around.removed();
   for (unsigned d = 0; d < 4; ++d)
     if (removed_neighbours & (1u << d)) map_.reset_edge(v, around.neighbours[d]);
@@ -102,7 +102,7 @@ std::vector<Index> unreachable_from_start(const DisassemblyState& state) {
     std::size_t* count;
     void discover_vertex(Index, const UnremovedTraversableGraph&) const { ++*count; }
   };
-  boost::breadth_first_visit(UnremovedTraversableGraph(state), s.start(), queue,
+  boost::breadth_first_visit(unremoved_traversable_graph(state), s.start(), queue,
                              CountDiscoveries{{}, &reached}, ByteColorMap(colors.data()));
   if (reached == state.remaining()) return unreachable;
   for (Index i = 0; i < s.cell_count(); ++i)

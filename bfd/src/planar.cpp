@@ -42,7 +42,7 @@ bool PlanarFaceConnectivity::unremoved_part_connected() const {
          vertices_ + faces_count_ == edges_ + 2;
 }
 
-bool PlanarFaceConnectivity::keeps_connected(const Neighbourhood& candidate) {
+bool PlanarFaceConnectivity::keeps_connected(const RemovalNeighbourhood& candidate) {
   ++cut_vertex_tests_;
   // Found straight into checked_faces_: remembered for on_removed, which usually follows at once.
   const unsigned angles = angle_faces(candidate, checked_faces_);
@@ -54,7 +54,7 @@ bool PlanarFaceConnectivity::keeps_connected(const Neighbourhood& candidate) {
   return true;
 }
 
-void PlanarFaceConnectivity::on_removed(const Neighbourhood& removed) {
+void PlanarFaceConnectivity::on_removed(const RemovalNeighbourhood& removed) {
   // v's k edges disappear, so all its angles become one face: with k <= 1 the squares around v
   // already are one face; with k >= 2 the k angle faces are merged.
   --vertices_;

@@ -24,13 +24,13 @@ class UndoableFaces {
   }
 
   // Whether removing the candidate leaves the (connected) unremoved part connected.
-  bool keeps_connected(const Neighbourhood& v) const {
+  bool keeps_connected(const RemovalNeighbourhood& v) const {
     std::array<Square, 4> faces{};
     return !repeats_a_face(faces, angle_faces(v, faces));
   }
 
   // Records the removal of v (gathered before the removal); undo_last_removal undoes it.
-  void on_removed(const Neighbourhood& v) {
+  void on_removed(const RemovalNeighbourhood& v) {
     marks_.push_back(faces_.mark());
     std::array<Square, 4> faces{};
     const unsigned angles = angle_faces(v, faces);
@@ -43,7 +43,7 @@ class UndoableFaces {
 
  private:
   using Square = CornerSquares::Square;
-  unsigned angle_faces(const Neighbourhood& v, std::array<Square, 4>& faces) const {
+  unsigned angle_faces(const RemovalNeighbourhood& v, std::array<Square, 4>& faces) const {
     return squares_.angle_faces(v, [this](Square q) { return faces_.find(q); }, faces);
   }
 
@@ -61,7 +61,7 @@ class Frontier {
   const std::vector<Index>& members() const { return members_; }
 
   // v is about to be removed; `around` was gathered before.
-  void on_removed(const Neighbourhood& around) {
+  void on_removed(const RemovalNeighbourhood& around) {
     erase(around.location);
     const unsigned steps = around.remaining_edges();
     for (unsigned d = 0; d < 4; ++d)
@@ -69,7 +69,7 @@ class Frontier {
         insert(around.neighbours[d]);
   }
   // Undoes on_removed for the same neighbourhood.
-  void on_restored(const Neighbourhood& around) {
+  void on_restored(const RemovalNeighbourhood& around) {
     const unsigned steps = around.remaining_edges();
     for (unsigned d = 0; d < 4; ++d)
       if ((steps & (1u << d)) && --removed_steps_[around.neighbours[d]] == 0)
@@ -191,7 +191,7 @@ class RemovalSearch {
   };
 
   void remove(Index v) {
-    const Neighbourhood around = neighbourhood(state_, v);
+    const RemovalNeighbourhood around = neighbourhood(state_, v);
     faces_.on_removed(around);
     frontier_.on_removed(around);
     failed_.toggle(v);
@@ -200,7 +200,7 @@ class RemovalSearch {
   void restore() {
     const Index v = state_.removal_order().back();
     state_.restore_last();
-    const Neighbourhood around = neighbourhood(state_, v);
+    const RemovalNeighbourhood around = neighbourhood(state_, v);
     faces_.undo_last_removal();
     frontier_.on_restored(around);
     failed_.toggle(v);
@@ -215,7 +215,7 @@ class RemovalSearch {
     }
     for (const Index v : frontier_.members()) {
       if (v == s_.start()) continue;
-      const Neighbourhood around = neighbourhood(state_, v);
+      const RemovalNeighbourhood around = neighbourhood(state_, v);
       if (local_blockers(state_, around) != 0 || !faces_.keeps_connected(around)) continue;
       if (options_.safe_leaf_moves && direction_count(around.remaining_edges()) <= 1) {
         ++outcome_.safe_moves;
@@ -252,18 +252,7 @@ class RemovalSearch {
 }  // namespace
 
 std::vector<std::uint32_t> distances_from_start(const Structure& s) {
-  std::vector<std::uint32_t> distance(s.cell_count(), ~0u);
-  std::vector<Index> queue{s.start()};
-  distance[s.start()] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Index u = queue[head];
-    for (const Direction d : all_directions) {
-      const Index v = s.neighbour(u, d);
-      if (v != no_index && distance[v] == ~0u && s.traversable(u, v))
-        distance[v] = distance[u] + 1, queue.push_back(v);
-    }
-  }
-  return distance;
+  return breadth_first_distances(traversable_graph(s), s.start());
 }
 
 RemovalSearchOutcome search_removal_order(const Structure& structure, StopCondition& stop,

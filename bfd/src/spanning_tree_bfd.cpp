@@ -19,7 +19,7 @@ std::size_t SpanningTreeConnectivity::build(Tree& tree, Index excluded) {
   tree.child_count[start] = 0;
   // Only the cells reached are written; the others keep stale values but are never read, since
   // questions concern unremoved locations and the tree spans all of them when it is used.
-  return searcher_.search(UnremovedTraversableGraph(state_, excluded), start,
+  return searcher_.search(unremoved_traversable_graph(state_, excluded), start,
                           [&tree](Index parent, Index child) {
                             tree.parent[child] = parent;
                             tree.child_count[child] = 0;
@@ -47,7 +47,7 @@ bool SpanningTreeConnectivity::unremoved_part_connected() {
   return tree_is_current_;
 }
 
-bool SpanningTreeConnectivity::keeps_connected(const Neighbourhood& candidate) {
+bool SpanningTreeConnectivity::keeps_connected(const RemovalNeighbourhood& candidate) {
   const Index v = candidate.location;
   if (is_leaf(v)) {
     ++leaf_checks_;
@@ -59,7 +59,7 @@ bool SpanningTreeConnectivity::keeps_connected(const Neighbourhood& candidate) {
   return connected;
 }
 
-void SpanningTreeConnectivity::on_removed(const Neighbourhood& removed) {
+void SpanningTreeConnectivity::on_removed(const RemovalNeighbourhood& removed) {
   const Index v = removed.location;
   if (v == state_.structure().start()) {
     tree_is_current_ = false;  // the last location: nothing is left to span

@@ -18,8 +18,8 @@ class BreadthFirstConnectivity {
  public:
   explicit BreadthFirstConnectivity(const DisassemblyState& state);
   bool unremoved_part_connected();
-  bool keeps_connected(const Neighbourhood& candidate);
-  void on_removed(const Neighbourhood&) {}
+  bool keeps_connected(const RemovalNeighbourhood& candidate);
+  void on_removed(const RemovalNeighbourhood&) {}
   void add_statistics(CompileStatistics& statistics) const;
 
  private:

@@ -49,51 +49,19 @@
 #include <vector>
 
 #include "termes/compilers/compiler.hpp"
+#include "termes/model/grid.hpp"
 #include "termes/model/map.hpp"
 #include "termes/model/structure.hpp"
 
 namespace termes::bfd {
 
-// The neighbouring locations of a cell by Direction (north, east, south, west), no_index where
-// there is none: Structure::neighbour for all four at once, and without a divide instruction,
-// since every step of disassembly needs them: the row is v * magic >> 64 with
-// magic = floor((2^64 - 1) / cols) + 1, exact for every 32-bit v (Lemire, Kaser, Kurz 2019,
-// "Faster remainder by direct computation").
-class GridNeighbours {
- public:
-  explicit GridNeighbours(const Structure& structure)
-      : structure_(&structure), rows_(structure.rows()), cols_(structure.cols()),
-        magic_(cols_ > 1 ? ~std::uint64_t{0} / cols_ + 1 : 0) {}
-
-  std::uint32_t row(Index v) const {
-    __extension__ using Wide = unsigned __int128;
-    return cols_ > 1 ? static_cast<std::uint32_t>((static_cast<Wide>(magic_) * v) >> 64) : v;
-  }
-  std::uint32_t col(Index v, std::uint32_t row_of_v) const { return v - row_of_v * cols_; }
-
-  std::array<Index, 4> operator()(Index v) const {
-    const std::uint32_t r = row(v), c = col(v, r);
-    std::array<Index, 4> n{r > 0 ? v - cols_ : no_index, c + 1 < cols_ ? v + 1 : no_index,
-                           r + 1 < rows_ ? v + cols_ : no_index, c > 0 ? v - 1 : no_index};
-    for (Index& i : n)
-      if (i != no_index && !structure_->is_location(i)) i = no_index;
-    return n;
-  }
-
- private:
-  const Structure* structure_;
-  std::uint32_t rows_, cols_;
-  std::uint64_t magic_;
-};
+using termes::GridNeighbours;
 
 // What Alg. 1 needs to know about a candidate's surroundings, gathered once per try and shared
-// by the local conditions, the connectivity test and the frontier update.
-struct Neighbourhood {
-  Index location = no_index;
-  std::array<Index, 4> neighbours{};  // by Direction; no_index where there is no location
-  std::uint8_t present = 0;           // bit d: neighbour d is a location
-  std::uint8_t unremoved = 0;         // bit d: neighbour d is an unremoved location
-  std::uint8_t traversable = 0;       // bit d: neighbour d is a location traversable from v
+// by the local conditions, the connectivity test and the frontier update: the grid's
+// neighbourhood and which neighbours are still there.
+struct RemovalNeighbourhood : Neighbourhood {
+  DirectionMask unremoved = 0;  // bit d: neighbour d is an unremoved location
   // Bit d: the traversable edge to neighbour d is still there (both ends unremoved).
   unsigned remaining_edges() const { return unremoved & traversable; }
   // Bit d: neighbour d is a removed location.
@@ -134,7 +102,7 @@ class DisassemblyState {
   // Removes the unremoved location v (no condition is checked here).
   void remove(Index v);
   // The same, with v's neighbourhood as gathered before (saves looking at the neighbours again).
-  void remove(const Neighbourhood& v);
+  void remove(const RemovalNeighbourhood& v);
   // Undoes the last removal (for backtracking searches).
   void restore_last();
 
@@ -162,22 +130,18 @@ constexpr bool has(BlockerSet set, Blocker b) { return (set & bit(b)) != 0; }
 const char* describe(Blocker b);
 
 // The neighbourhood of v now.
-inline Neighbourhood neighbourhood(const DisassemblyState& state, Index v) {
-  const Structure& s = state.structure();
-  Neighbourhood n{v, state.neighbours(v)};
-  for (unsigned d = 0; d < 4; ++d) {
-    const Index w = n.neighbours[d];
-    if (w == no_index) continue;
-    n.present |= static_cast<std::uint8_t>(1u << d);
-    if (state.is_unremoved_location(w)) n.unremoved |= static_cast<std::uint8_t>(1u << d);
-    if (s.traversable(v, w)) n.traversable |= static_cast<std::uint8_t>(1u << d);
-  }
+inline RemovalNeighbourhood neighbourhood(const DisassemblyState& state, Index v) {
+  RemovalNeighbourhood n{termes::neighbourhood(state.grid(), v)};
+  for_each_direction(n.present, [&](Direction d) {
+    if (state.is_unremoved_location(n.neighbours[static_cast<unsigned>(d)]))
+      n.unremoved |= direction_bit(d);
+  });
   return n;
 }
 
 // All the local conditions (everything but connectivity) that block the candidate now; 0 if
 // none. (Direction bits: north 1, east 2, south 4, west 8.)
-inline BlockerSet local_blockers(const DisassemblyState& state, const Neighbourhood& n) {
+inline BlockerSet local_blockers(const DisassemblyState& state, const RemovalNeighbourhood& n) {
   const Structure& s = state.structure();
   const unsigned removed = n.removed();
   BlockerSet blockers = 0;
@@ -208,7 +172,7 @@ std::string describe_blockers(const DisassemblyState& state, Index v, BlockerSet
 // invariant holds at all. A test is constructed from the state it watches and treats already
 // removed locations as absent.
 template <typename T>
-concept ConnectivityTest = requires(T test, const T& const_test, const Neighbourhood& n,
+concept ConnectivityTest = requires(T test, const T& const_test, const RemovalNeighbourhood& n,
                                     CompileStatistics& statistics) {
   { test.unremoved_part_connected() } -> std::same_as<bool>;
   { test.keeps_connected(n) } -> std::same_as<bool>;
@@ -352,7 +316,7 @@ DisassemblyOutcome disassemble(DisassemblyState& state, Frontier& frontier,
     }
     const Index v = frontier.pop();
     ++outcome.attempts;
-    const Neighbourhood around = neighbourhood(state, v);
+    const RemovalNeighbourhood around = neighbourhood(state, v);
     BlockerSet blockers = local_blockers(state, around);
     // The start is only ever removable as the last location: nothing left to disconnect.
     if (blockers == 0 && v != structure.start()) {

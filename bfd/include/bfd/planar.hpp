@@ -68,7 +68,7 @@ class CornerSquares {
   // The faces (by `find`) of v's angles clockwise from north if v has k >= 2 remaining edges:
   // returns k. Returns 0 for k <= 1 (a single angle: nothing to compare or to merge).
   template <typename Find>
-  unsigned angle_faces(const Neighbourhood& v, Find&& find, std::array<Square, 4>& faces) const {
+  unsigned angle_faces(const RemovalNeighbourhood& v, Find&& find, std::array<Square, 4>& faces) const {
     const unsigned edges = v.remaining_edges();
     if ((edges & (edges - 1)) == 0) return 0;
     const std::array<Square, 4> corners = around(v.location);
@@ -109,8 +109,8 @@ class PlanarFaceConnectivity {
   // Euler's formula for a plane graph with C components, V - E + F = 1 + C, from counters kept up
   // to date: O(1), no search.
   bool unremoved_part_connected() const;
-  bool keeps_connected(const Neighbourhood& candidate);
-  void on_removed(const Neighbourhood& removed);
+  bool keeps_connected(const RemovalNeighbourhood& candidate);
+  void on_removed(const RemovalNeighbourhood& removed);
   void add_statistics(CompileStatistics& statistics) const;
 
   // For tests: the face (its union-find representative) of the corner square at the top-left
@@ -119,7 +119,7 @@ class PlanarFaceConnectivity {
 
  private:
   using Square = CornerSquares::Square;
-  unsigned angle_faces(const Neighbourhood& v, std::array<Square, 4>& faces) {
+  unsigned angle_faces(const RemovalNeighbourhood& v, std::array<Square, 4>& faces) {
     return squares_.angle_faces(v, [this](Square q) { return faces_.find_set(q); }, faces);
   }
   // Joins the faces of squares a and b (counting faces).

@@ -24,8 +24,8 @@ class SpanningTreeConnectivity {
   explicit SpanningTreeConnectivity(const DisassemblyState& state);
   // Builds the first tree; the unremoved part is connected iff it spans everything.
   bool unremoved_part_connected();
-  bool keeps_connected(const Neighbourhood& candidate);
-  void on_removed(const Neighbourhood& removed);
+  bool keeps_connected(const RemovalNeighbourhood& candidate);
+  void on_removed(const RemovalNeighbourhood& removed);
   void add_statistics(CompileStatistics& statistics) const;
 
   // For tests: whether v is a leaf of the current tree (building it if needed).
