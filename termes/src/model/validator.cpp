@@ -4,6 +4,8 @@
 #include <bit>
 #include <fmt/format.h>
 
+#include "termes/model/grid.hpp"
+
 namespace termes {
 
 const char* describe(Property p) {
@@ -53,16 +55,14 @@ namespace {
 // of neighbours without exactly one direction: one pass over the map's packed edge states, so
 // that the checks below touch one byte per cell and neighbour.
 struct EdgeMasks {
-  std::vector<std::uint8_t> out, in, steps;  // bit d set: the edge towards Direction d
+  std::vector<DirectionMask> out, in, steps;  // bit d set: the edge towards Direction d
   std::vector<std::pair<Index, Index>> undirected;  // (west or north cell, its neighbour)
 };
 
-std::uint8_t bit(Direction d) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(d)); }
-
 EdgeMasks edge_masks(const Structure& s, const Map& map) {
   const std::size_t n = s.cell_count();
-  EdgeMasks m{std::vector<std::uint8_t>(n, 0), std::vector<std::uint8_t>(n, 0),
-              std::vector<std::uint8_t>(n, 0), {}};
+  EdgeMasks m{std::vector<DirectionMask>(n, 0), std::vector<DirectionMask>(n, 0),
+              std::vector<DirectionMask>(n, 0), {}};
   // a is west or north of b; with a single column, b == a + 1 is the south neighbour.
   const bool has_east_neighbours = s.cols() > 1;
   for_each_adjacent_pair(s, [&](Index a, Index b) {
@@ -70,20 +70,24 @@ EdgeMasks edge_masks(const Structure& s, const Map& map) {
     const EdgeState state = horizontal ? map.east_state(a) : map.south_state(a);
     const Direction a_to_b = horizontal ? Direction::east : Direction::south;
     const Direction b_to_a = opposite(a_to_b);
-    if (state == EdgeState::forward) m.out[a] |= bit(a_to_b), m.in[b] |= bit(b_to_a);
-    else if (state == EdgeState::backward) m.out[b] |= bit(b_to_a), m.in[a] |= bit(a_to_b);
+    if (state == EdgeState::forward) m.out[a] |= direction_bit(a_to_b), m.in[b] |= direction_bit(b_to_a);
+    else if (state == EdgeState::backward) m.out[b] |= direction_bit(b_to_a), m.in[a] |= direction_bit(a_to_b);
     else m.undirected.emplace_back(a, b);
-    if (s.traversable(a, b)) m.steps[a] |= bit(a_to_b), m.steps[b] |= bit(b_to_a);
+    if (s.traversable(a, b)) m.steps[a] |= direction_bit(a_to_b), m.steps[b] |= direction_bit(b_to_a);
   });
   return m;
+}
+
+// One of the masks, as the function of the cell that EdgesByMask takes.
+auto mask_of(const std::vector<DirectionMask>& masks) {
+  return [&masks](Index v) { return masks[v]; };
 }
 
 class Validator {
  public:
   Validator(const Structure& s, const Map& m, const ValidationOptions& o)
       : s_(s), map_(m), options_(o), n_(static_cast<Index>(s.cell_count())),
-        masks_(edge_masks(s, m)),
-        offset_{-static_cast<std::int64_t>(s.cols()), 1, static_cast<std::int64_t>(s.cols()), -1} {}
+        masks_(edge_masks(s, m)) {}
 
   ValidationReport run() {
     check_every_edge_directed();
@@ -116,50 +120,15 @@ class Validator {
                                                 : "has no direction"));
   }
 
-  // Kahn's algorithm (1962) over all directed edges; what it cannot order lies on or behind a
-  // cycle. One cycle is then extracted by walking predecessors among the unordered locations.
-  // The ready locations are kept on a stack, not in a queue: any order is a topological order,
-  // and depth first stays among nearby cells, where a breadth-first wave across a 4096-wide grid
-  // touches a different memory page at every step.
+  // Kahn's algorithm and one cycle, over all directed edges (grid.hpp). The ready locations
+  // are kept on a stack, for the memory locality explained at reachable_from: only the cycle and
+  // the number of locations on or behind cycles are reported, not the order.
   void check_acyclic() {
-    std::vector<std::uint8_t> in_degree(n_, 0);
-    std::vector<Index> ready;
-    for (Index i = 0; i < n_; ++i) {
-      if (!s_.is_location(i)) continue;
-      in_degree[i] = static_cast<std::uint8_t>(std::popcount(masks_.in[i]));
-      if (in_degree[i] == 0) ready.push_back(i);
-    }
-    std::size_t ordered = 0;
-    while (!ready.empty()) {
-      const Index u = ready.back();
-      ready.pop_back();
-      ++ordered;
-      for_each_direction(masks_.out[u], [&](Direction d) {
-        const Index v = step(u, d);
-        if (--in_degree[v] == 0) ready.push_back(v);
-      });
-    }
-    if (ordered == s_.location_count()) return;
-    // Every unordered location has an unordered predecessor: walk back until a repeat.
-    Index u = no_index;
-    for (Index i = 0; i < n_ && u == no_index; ++i)
-      if (s_.is_location(i) && in_degree[i] > 0) u = i;
-    std::vector<std::uint32_t> step_seen(n_, 0);
-    std::vector<Index> walk;
-    while (step_seen[u] == 0) {
-      walk.push_back(u);
-      step_seen[u] = static_cast<std::uint32_t>(walk.size());
-      for (const Direction d : all_directions) {
-        const Index p = s_.neighbour(u, d);
-        if (p != no_index && map_.points(p, u) && in_degree[p] > 0) {
-          u = p;
-          break;
-        }
-      }
-    }
-    // walk[step_seen[u]-1 ..] is the cycle, traversed against the edges; report it forwards.
-    std::vector<Index> cycle(walk.begin() + (step_seen[u] - 1), walk.end());
-    std::reverse(cycle.begin(), cycle.end());
+    const auto all_edges = LocationGraph(s_, AnyLocation{}, EdgesByMask{mask_of(masks_.out), mask_of(masks_.in)});
+    const TopologicalOrderOrCycle sorted = topological_order_or_cycle(all_edges, ReadyOrder::last_in_first_out);
+    if (sorted.acyclic()) return;
+    const std::vector<Index>& cycle = sorted.cycle;
+    const std::size_t ordered = sorted.order.size();
     std::string text;
     for (const Index c : cycle) text += at(c) + " -> ";
     text += at(cycle.front());
@@ -169,13 +138,14 @@ class Validator {
   }
 
   void check_no_opposing_inputs() {
-    constexpr std::uint8_t west_east = (1u << 1) | (1u << 3), north_south = (1u << 0) | (1u << 2);
+    constexpr DirectionMask west_east = direction_bit(Direction::west) | direction_bit(Direction::east),
+                            north_south = direction_bit(Direction::north) | direction_bit(Direction::south);
     for (Index i = 0; i < n_; ++i) {
-      const std::uint8_t in = masks_.in[i];
+      const DirectionMask in = masks_.in[i];
       if ((in & west_east) != west_east && (in & north_south) != north_south) continue;
       for (const auto& [a, b] : {std::pair{Direction::west, Direction::east},
                                  std::pair{Direction::north, Direction::south}}) {
-        if (!(in & bit(a)) || !(in & bit(b))) continue;
+        if (!(in & direction_bit(a)) || !(in & direction_bit(b))) continue;
         add(Property::no_opposing_inputs, {i, step(i, a), step(i, b)},
             fmt::format("inputs from both its {} neighbour {} and its {} neighbour {}",
                         to_string(a), at(step(i, a)), to_string(b), at(step(i, b))));
@@ -184,22 +154,16 @@ class Validator {
   }
 
   // Search along traversable directed edges, forwards from the start or backwards from all
-  // exits (depth first, for the memory locality explained at check_acyclic). Returns the
-  // visited flags.
-  std::vector<std::uint8_t> traversable_search(const std::vector<Index>& sources, bool backwards) {
-    std::vector<std::uint8_t> seen(n_, 0);
-    std::vector<Index> stack(sources);
-    for (const Index v : sources) seen[v] = 1;
-    while (!stack.empty()) {
-      const Index u = stack.back();
-      stack.pop_back();
-      const auto moves = static_cast<std::uint8_t>(masks_.steps[u] & (backwards ? masks_.in[u] : masks_.out[u]));
-      for_each_direction(moves, [&](Direction d) {
-        const Index v = step(u, d);
-        if (!seen[v]) seen[v] = 1, stack.push_back(v);
-      });
-    }
-    return seen;
+  // exits. Returns the visited flags.
+  std::vector<std::uint8_t> traversable_search(std::span<const Index> sources, bool backwards) const {
+    const auto along = [this](const std::vector<DirectionMask>& edges) {
+      return [this, &edges](Index v) { return static_cast<DirectionMask>(masks_.steps[v] & edges[v]); };
+    };
+    const auto& forward = masks_.out;
+    const auto& backward = masks_.in;
+    return reachable_from(LocationGraph(s_, AnyLocation{}, backwards ? EdgesByMask{along(backward), along(forward)}
+                                                                     : EdgesByMask{along(forward), along(backward)}),
+                          sources);
   }
 
   void check_reaches_exit() {
@@ -211,7 +175,8 @@ class Validator {
   }
 
   void check_reached_from_start() {
-    const auto seen = traversable_search({s_.start()}, false);
+    const Index start = s_.start();
+    const auto seen = traversable_search({&start, 1}, false);
     for (Index i = 0; i < n_; ++i)
       if (s_.is_location(i) && !seen[i])
         add(Property::reached_from_start, {i},
@@ -235,21 +200,13 @@ class Validator {
   }
 
   // The neighbour of u in direction d, which the masks say exists.
-  Index step(Index u, Direction d) const {
-    return static_cast<Index>(static_cast<std::int64_t>(u) + offset_[static_cast<unsigned>(d)]);
-  }
-  template <typename F>
-  static void for_each_direction(std::uint8_t mask, F&& f) {
-    for (; mask != 0; mask &= static_cast<std::uint8_t>(mask - 1))
-      f(static_cast<Direction>(std::countr_zero(mask)));
-  }
+  Index step(Index u, Direction d) const { return termes::step(s_.cols(), u, d); }
 
   const Structure& s_;
   const Map& map_;
   const ValidationOptions& options_;
   const Index n_;
   const EdgeMasks masks_;
-  const std::array<std::int64_t, 4> offset_;  // index difference to the neighbour, per direction
   ValidationReport report_;
 };
 
