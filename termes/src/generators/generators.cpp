@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "termes/compilers/exact/certificates.hpp"
+#include "termes/model/grid.hpp"
 #include "termes/model/random.hpp"
 
 namespace termes {
@@ -281,14 +282,8 @@ GeneratedStructure random_unbuildable(const GeneratorOptions& o) {
 // Ground cells that bridges and rafts fence off from the start's ground (along the grid border)
 // become part of the raised network, so the ground stays connected.
 void raise_enclosed_ground(Structure& s) {
-  std::vector<std::uint8_t> seen(s.cell_count(), 0);
-  std::vector<Index> queue{s.start()};
-  seen[s.start()] = 1;
-  for (std::size_t head = 0; head < queue.size(); ++head)
-    for (const Direction d : all_directions) {
-      const Index v = s.neighbour(queue[head], d);
-      if (v != no_index && !seen[v] && s.height(v) == 1) seen[v] = 1, queue.push_back(v);
-    }
+  const auto ground = [&s](Index v) { return s.height(v) == 1; };
+  const std::vector<std::uint8_t> seen = reachable_from(LocationGraph(s, ground), s.start());
   for (Index i = 0; i < s.cell_count(); ++i)
     if (s.height(i) == 1 && !seen[i]) s.set_height(i, 3);
 }

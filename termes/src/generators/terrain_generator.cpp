@@ -10,6 +10,7 @@
 
 #include "termes/compilers/exact/certificates.hpp"
 #include "termes/generators/generators.hpp"
+#include "termes/model/grid.hpp"
 #include "termes/model/random.hpp"
 
 namespace termes {
@@ -295,17 +296,7 @@ class TerrainBuilder {
   }
 
   std::vector<Index> unreachable_from_start() const {
-    std::vector<std::uint8_t> seen(s_.cell_count(), 0);
-    std::vector<Index> queue{s_.start()};
-    seen[s_.start()] = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head)
-      for (const Direction d : all_directions) {
-        const Index j = s_.neighbour(queue[head], d);
-        if (j != no_index && !seen[j] && s_.traversable(queue[head], j)) {
-          seen[j] = 1;
-          queue.push_back(j);
-        }
-      }
+    const std::vector<std::uint8_t> seen = reachable_from(traversable_graph(s_), s_.start());
     std::vector<Index> unreachable;
     for (Index i = 0; i < s_.cell_count(); ++i)
       if (s_.is_location(i) && !seen[i]) unreachable.push_back(i);

@@ -13,6 +13,7 @@
 #include "termes/compilers/exact/map_sat_encoding.hpp"
 #include "termes/compilers/exact/sat_compiler.hpp"
 #include "termes/compilers/exact/sat_solver.hpp"
+#include "termes/model/grid.hpp"
 #include "termes/model/validator.hpp"
 
 namespace termes {
@@ -337,16 +338,9 @@ class RepairFormula {
 // Whether the location graph (all neighbouring pairs, steep ones too) is connected: the faces
 // of the encoding need that, and heights cannot join its components.
 bool location_graph_connected(const Structure& structure) {
-  std::vector<std::uint8_t> seen(structure.cell_count(), 0);
-  std::vector<Index> queue{structure.start()};
-  seen[structure.start()] = 1;
-  for (std::size_t head = 0; head < queue.size(); ++head)
-    for (const Direction d : all_directions)
-      if (const Index u = structure.neighbour(queue[head], d); u != no_index && !seen[u]) {
-        seen[u] = 1;
-        queue.push_back(u);
-      }
-  return queue.size() == structure.location_count();
+  return BreadthFirstSearcher(structure.cell_count()).search(LocationGraph(structure),
+                                                             structure.start()) ==
+         structure.location_count();
 }
 
 }  // namespace

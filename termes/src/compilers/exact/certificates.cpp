@@ -8,6 +8,8 @@
 #include <boost/iterator/function_output_iterator.hpp>
 #include <fmt/format.h>
 
+#include "termes/model/grid.hpp"
+
 namespace termes {
 
 const char* to_string(CertificateKind kind) {
@@ -25,27 +27,14 @@ namespace {
 
 std::string at(const Structure& s, Index i) { return format_cell(s, i); }
 
-// Calls f(v) for every location v that is a traversable neighbour of u.
-template <typename F>
-void for_each_traversable_neighbour(const Structure& s, Index u, F&& f) {
-  for (const Direction d : all_directions) {
-    const Index v = s.neighbour(u, d);
-    if (v != no_index && s.traversable(u, v)) f(v);
-  }
-}
-
 // Locations reached from `sources` along traversable steps that avoid cells with blocked[] set.
 std::vector<std::uint8_t> reach(const Structure& s, const std::vector<Index>& sources,
                                 const std::vector<std::uint8_t>& blocked) {
-  std::vector<std::uint8_t> seen(s.cell_count(), 0);
-  std::vector<Index> queue;
+  std::vector<Index> open_sources;
   for (const Index v : sources)
-    if (!blocked[v] && !seen[v]) seen[v] = 1, queue.push_back(v);
-  for (std::size_t head = 0; head < queue.size(); ++head)
-    for_each_traversable_neighbour(s, queue[head], [&](Index v) {
-      if (!seen[v] && !blocked[v]) seen[v] = 1, queue.push_back(v);
-    });
-  return seen;
+    if (!blocked[v]) open_sources.push_back(v);
+  const auto open = [&blocked](Index v) { return blocked[v] == 0; };
+  return reachable_from(LocationGraph(s, open, TraversableStep{&s}), open_sources);
 }
 
 // The locations numbered densely, with all exits sharing one vertex (for the bipolar test) or

@@ -8,9 +8,10 @@
 
 #include <fmt/format.h>
 
-#include "termes/compilers/exact/sat_solver.hpp"
 #include "termes/compilers/exact/certificates.hpp"
 #include "termes/compilers/exact/map_sat_encoding.hpp"
+#include "termes/compilers/exact/sat_solver.hpp"
+#include "termes/model/grid.hpp"
 #include "termes/model/validator.hpp"
 
 namespace termes {
@@ -68,20 +69,7 @@ void apply_cadical_options(SatSolver& solver, const std::string& list) {
 
 // Breadth-first distances along traversable steps from the given sources (max where unreached).
 std::vector<std::uint32_t> traversable_distances(const Structure& s, std::span<const Index> sources) {
-  std::vector<std::uint32_t> distance(s.cell_count(), std::numeric_limits<std::uint32_t>::max());
-  std::vector<Index> queue(sources.begin(), sources.end());
-  for (const Index v : sources) distance[v] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Index v = queue[head];
-    for (const Direction d : all_directions) {
-      const Index u = s.neighbour(v, d);
-      if (u != no_index && s.traversable(u, v) && distance[u] > distance[v] + 1) {
-        distance[u] = distance[v] + 1;
-        queue.push_back(u);
-      }
-    }
-  }
-  return distance;
+  return breadth_first_distances(traversable_graph(s), sources);
 }
 
 void set_hint_phases(const Structure& s, const MapSatEncoding& encoding, SatSolver& solver,
