@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "termes/model/grid.hpp"
+
 namespace termes {
 
 namespace {
@@ -53,46 +55,18 @@ TransitionGraph::TransitionGraph(const Structure& structure, const Map& map) {
 
   // Kahn's algorithm over traversable edges, the start first so that it gets node 0 in a valid
   // map (where it is the only source, Property 4).
-  std::vector<std::uint8_t> in_degree(cells, 0);
-  for (Index i = 0; i < cells; ++i) {
-    if (!structure.is_location(i)) continue;
-    for (const Direction d : all_directions) {
-      const Index n = structure.neighbour(i, d);
-      if (n != no_index && walks(n, i)) ++in_degree[i];
-    }
-  }
-  std::vector<Index> order;
-  order.reserve(structure.location_count());
-  if (in_degree[structure.start()] == 0) order.push_back(structure.start());
-  for (Index i = 0; i < cells; ++i)
-    if (structure.is_location(i) && in_degree[i] == 0 && i != structure.start()) order.push_back(i);
-  for (std::size_t head = 0; head < order.size(); ++head)
-    for (const Direction d : all_directions) {
-      const Index n = structure.neighbour(order[head], d);
-      if (n != no_index && walks(order[head], n) && --in_degree[n] == 0) order.push_back(n);
-    }
-  if (order.size() != structure.location_count()) {
-    // Walk backwards along edges into unordered locations until one repeats: it lies on a cycle.
-    Index on_cycle = no_index;
-    for (Index i = 0; i < cells && on_cycle == no_index; ++i)
-      if (structure.is_location(i) && in_degree[i] > 0) on_cycle = i;
-    std::vector<std::uint8_t> seen(cells, 0);
-    while (!seen[on_cycle]) {
-      seen[on_cycle] = 1;
-      for (const Direction d : all_directions) {
-        const Index n = structure.neighbour(on_cycle, d);
-        if (n != no_index && walks(n, on_cycle) && in_degree[n] > 0) {
-          on_cycle = n;
-          break;
-        }
-      }
-    }
+  TopologicalOrderOrCycle sorted = topological_order_or_cycle(
+      LocationGraph(structure, AnyLocation{},
+                    [&walks](Index from, Direction, Index to) { return walks(from, to); }),
+      ReadyOrder::first_in_first_out, structure.start());
+  // The walk back from the unordered location of smallest index repeats first at
+  // sorted.cycle.back().
+  if (!sorted.acyclic())
     throw std::invalid_argument(
         fmt::format("the traversable map edges contain a directed cycle through {} (Property 1)",
-                    format_cell(structure, on_cycle)));
-  }
+                    format_cell(structure, sorted.cycle.back())));
 
-  locations_ = std::move(order);
+  locations_ = std::move(sorted.order);
   node_of_cell_.assign(cells, no_node);
   for (std::size_t v = 0; v < locations_.size(); ++v) node_of_cell_[locations_[v]] = v;
   start_node_ = node_of_cell_[structure.start()];

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "termes/construction/probabilities.hpp"
+#include "termes/model/grid.hpp"
 #include "termes/model/random.hpp"
 
 namespace termes {
@@ -79,7 +80,7 @@ class Construction {
       if (!options.use_map_probabilities || !map.has_probabilities())
         store_probabilities(planned_map_);
     }
-    rank_ = topological_rank();
+    rank_ = topological_rank(map);
     bricks_left_ = structure.brick_count();
     result_.robot_locations.assign(options.robots, no_index);
   }
@@ -174,19 +175,12 @@ class Construction {
     return l.probability[k] > 0 && l.child_traversable[k] && walkable_now(from, l.children[k]);
   }
 
-  // Position of every location in a topological order of all map edges (Kahn's algorithm);
-  // locations on cycles of an invalid map come last, in index order.
-  std::vector<std::uint32_t> topological_rank() const {
-    std::vector<std::uint8_t> in_degree(s_.cell_count(), 0);
-    for (Index i = 0; i < s_.cell_count(); ++i) in_degree[i] = links_[i].parent_count;
-    std::vector<Index> order;
-    for (Index i = 0; i < s_.cell_count(); ++i)
-      if (s_.is_location(i) && in_degree[i] == 0) order.push_back(i);
-    for (std::size_t head = 0; head < order.size(); ++head) {
-      const Links& l = links_[order[head]];
-      for (std::uint8_t k = 0; k < l.child_count; ++k)
-        if (--in_degree[l.children[k]] == 0) order.push_back(l.children[k]);
-    }
+  // Position of every location in a topological order of all map edges (Kahn's algorithm, first
+  // in first out); locations on or behind cycles of an invalid map come last, in index order.
+  std::vector<std::uint32_t> topological_rank(const Map& map) const {
+    const auto map_edge = [&map](Index from, Direction, Index to) { return map.points(from, to); };
+    const std::vector<Index> order =
+        topological_order_or_cycle(LocationGraph(s_, AnyLocation{}, map_edge)).order;
     std::vector<std::uint32_t> rank(s_.cell_count(), ~std::uint32_t{0});
     for (std::uint32_t k = 0; k < order.size(); ++k) rank[order[k]] = k;
     std::uint32_t next = static_cast<std::uint32_t>(order.size());
@@ -292,24 +286,19 @@ class Construction {
   // now, from the start or from a robot that carries a brick; otherwise why not. Heights only
   // change by attaching, so if this fails once it fails forever.
   std::string why_no_brick_can_be_attached() const {
-    std::vector<std::uint8_t> seen(s_.cell_count(), 0);
-    std::vector<Index> queue{s_.start()};
-    seen[s_.start()] = 1;
+    std::vector<Index> sources{s_.start()};
     for (const Robot& robot : robots_)
-      if (robot.at != no_index && robot.carrying && !seen[robot.at]) {
-        seen[robot.at] = 1;
-        queue.push_back(robot.at);
-      }
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const Index x = queue[head];
-      if (may_take_brick(x)) return {};
-      const Links& l = links_[x];
+      if (robot.at != no_index && robot.carrying) sources.push_back(robot.at);
+    const auto walkable_now = [this](Index from, Direction, Index to) {
+      const Links& l = links_[from];
       for (std::uint8_t k = 0; k < l.child_count; ++k)
-        if (may_walk(l, x, k) && !seen[l.children[k]]) {
-          seen[l.children[k]] = 1;
-          queue.push_back(l.children[k]);
-        }
-    }
+        if (l.children[k] == to) return may_walk(l, from, k);
+      return false;
+    };
+    const std::vector<std::uint8_t> reached =
+        reachable_from(LocationGraph(s_, AnyLocation{}, walkable_now), sources);
+    for (Index x = 0; x < s_.cell_count(); ++x)
+      if (reached[x] && may_take_brick(x)) return {};
     Index example = no_index;
     for (Index i = 0; i < s_.cell_count() && example == no_index; ++i)
       if (s_.is_location(i) && heights_[i] < s_.height(i)) example = i;
