@@ -383,9 +383,10 @@ std::vector<std::uint32_t> breadth_first_distances(const Graph& g, Index source)
 
 // Per cell, 1 iff some source (a vertex of g) reaches it in g. The order of the search is left
 // open, and it runs depth first: a breadth-first wave across a 4096-wide grid touches a new
-// memory page at every step, while the stack stays among nearby cells. Hand-written rather than
-// boost::breadth_first_visit, which costs a colour write and a visitor call more per vertex; the
-// validator, linear in the cells, spends most of its time here.
+// memory page at every step, while the stack stays among nearby cells. Hand-written over the
+// view rather than with boost::breadth_first_visit: it is the validator's loop as it was before
+// the grid layer (one flag byte per cell, no colour map, no visitor), and docs/results.md
+// ("Grid layer") measures the validator with it.
 template <typename Graph>
 std::vector<std::uint8_t> reachable_from(const Graph& g, std::span<const Index> sources) {
   std::vector<std::uint8_t> seen(g.cell_count(), 0);
