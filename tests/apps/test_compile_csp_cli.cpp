@@ -6,12 +6,12 @@
 
 #include "support/run_program.hpp"
 
+using termes::testing::examples;
 using termes::testing::run_program;
 using termes::testing::temporary_directory;
+using termes::testing::termes_cli;
 
 namespace {
-const std::string termes_cli = TERMES_BINARY_DIR "/apps/termes/termes";
-const std::string examples = TERMES_SOURCE_DIR "/docs/examples/";
 const char* const csp_compilers[] = {"edge-csp", "location-csp"};
 
 std::string write_structure(const std::string& name, const std::string& text) {

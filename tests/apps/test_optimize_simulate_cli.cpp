@@ -25,25 +25,25 @@ using termes::testing::ProgramRun;
 using termes::testing::run_termes;
 
 // A scratch folder with a 6 x 6 random buildable structure and its generator's map.
-struct Scratch {
+struct StructureAndMapScratch {
   fs::path folder;
   termes::GeneratedStructure generated =
       termes::generate(termes::Family::random_buildable, {6, 3, 4});
-  Scratch() {
+  StructureAndMapScratch() {
     folder = fs::temp_directory_path() / ("termes-optimize-simulate-" + std::to_string(::getpid()));
     fs::create_directories(folder);
     std::ofstream(folder / "s.txt") << termes::format_structure(generated.structure);
     std::ofstream(folder / "m.json")
         << termes::format_map_json(generated.structure, *generated.witness);
   }
-  ~Scratch() { fs::remove_all(folder); }
+  ~StructureAndMapScratch() { fs::remove_all(folder); }
   std::string path(const std::string& name) const { return (folder / name).string(); }
 };
 
 }  // namespace
 
 TEST_CASE("termes optimize writes a valid map with feasible probabilities", "[cli][optimize]") {
-  const Scratch scratch;
+  const StructureAndMapScratch scratch;
   for (const char* method : {"slsqp", "gradient"}) {
     INFO(method);
     const ProgramRun run = run_termes(
@@ -70,7 +70,7 @@ TEST_CASE("termes optimize writes a valid map with feasible probabilities", "[cl
 }
 
 TEST_CASE("optimize's time limit covers reading and writing", "[cli][optimize][limits]") {
-  const Scratch scratch;
+  const StructureAndMapScratch scratch;
   // Reading alone takes longer than a microsecond: nothing is optimised or written.
   const ProgramRun none = run_termes("optimize " + scratch.path("s.txt") + " " +
                                      scratch.path("m.json") + " --time-limit 0.000001 --output " +
@@ -95,7 +95,7 @@ TEST_CASE("optimize's time limit covers reading and writing", "[cli][optimize][l
 }
 
 TEST_CASE("termes simulate prints one row per run and the summary", "[cli][simulate]") {
-  const Scratch scratch;
+  const StructureAndMapScratch scratch;
   const ProgramRun run = run_termes("simulate " + scratch.path("s.txt") + " " +
                                     scratch.path("m.json") + " --robots 3 --runs 3 --seed 7");
   REQUIRE(run.status == 0);
@@ -131,7 +131,7 @@ TEST_CASE("termes simulate prints one row per run and the summary", "[cli][simul
 }
 
 TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate][probabilities]") {
-  const Scratch scratch;
+  const StructureAndMapScratch scratch;
   // One structure with a steep edge that its map directs: (1,2) -> (2,2), heights 3 and 1.
   std::ofstream(scratch.path("steep.txt")) << "1S 2 3\n1 2 3\n1 1 1E\n";
   REQUIRE(run_termes("compile " + scratch.path("steep.txt") + " --output " +
@@ -221,7 +221,7 @@ TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate
 TEST_CASE("a deadlock report names why a robot cannot go on", "[cli][simulate]") {
   // A single row: the start's only edge has probability 0, so the one robot puts its brick on the
   // start and then cannot leave it.
-  const Scratch scratch;
+  const StructureAndMapScratch scratch;
   std::ofstream(scratch.path("row.txt")) << "1S 1 1E\n";
   std::ofstream(scratch.path("row.json"))
       << "{\"format\":\"termes-map/1\",\"heights\":[[1,1,1]],\"start\":[0,0],"
@@ -236,7 +236,7 @@ TEST_CASE("a deadlock report names why a robot cannot go on", "[cli][simulate]")
 }
 
 TEST_CASE("optimize and simulate refuse bad input with exit 2", "[cli][optimize][simulate]") {
-  const Scratch scratch;
+  const StructureAndMapScratch scratch;
   std::ofstream(scratch.path("bad.json")) << "{ \"format\": \"termes-map/1\",\n  \"rows\": x }";
   for (const char* command : {"optimize", "simulate"}) {
     INFO(command);

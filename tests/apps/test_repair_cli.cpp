@@ -13,13 +13,10 @@
 using termes::testing::run_program;
 using termes::testing::slurp;
 using termes::testing::temporary_directory;
+using termes::testing::termes_cli;
+using termes::testing::write_file;
 
 namespace {
-const std::string termes_cli = TERMES_BINARY_DIR "/apps/termes/termes";
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
 // A centre tower two bricks above level ground: one change (the centre) repairs it.
 const char* tower = "1S 1 1\n1 3 1\n1 1 1E\n";
 }  // namespace

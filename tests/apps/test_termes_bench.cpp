@@ -18,6 +18,7 @@
 using termes::testing::run_program;
 using termes::testing::slurp;
 using termes::testing::temporary_directory;
+using termes::testing::write_file;
 
 namespace {
 
@@ -54,10 +55,6 @@ bool is_whole_number(const std::string& text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
     return c >= '0' && c <= '9';
   });
-}
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
 }
 
 std::string first_registered_compiler() {

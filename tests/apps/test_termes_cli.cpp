@@ -6,17 +6,11 @@
 #include "support/run_program.hpp"
 #include "termes/structure_format.hpp"
 
+using termes::testing::examples;
 using termes::testing::run_program;
 using termes::testing::temporary_directory;
-
-namespace {
-const std::string termes_cli = TERMES_BINARY_DIR "/apps/termes/termes";
-const std::string examples = TERMES_SOURCE_DIR "/docs/examples/";
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-}  // namespace
+using termes::testing::termes_cli;
+using termes::testing::write_file;
 
 TEST_CASE("termes --help and every subcommand's --help exit 0", "[cli]") {
   CHECK(run_program(termes_cli + " --help").status == 0);

@@ -23,9 +23,9 @@ using termes::testing::slurp;
 
 // A scratch folder with a 6 x 6 random buildable structure s.txt and its map s-map.json, and a
 // 5 x 5 one (other.txt, other.json).
-struct Scratch {
+struct TwoStructuresScratch {
   fs::path folder;
-  Scratch() {
+  TwoStructuresScratch() {
     folder = fs::temp_directory_path() / ("termes-visual-" + std::to_string(::getpid()));
     fs::create_directories(folder);
     for (const auto& [name, size] : {std::pair{"s", 6u}, std::pair{"other", 5u}}) {
@@ -37,7 +37,7 @@ struct Scratch {
           << termes::format_map_json(g.structure, *g.witness);
     }
   }
-  ~Scratch() { fs::remove_all(folder); }
+  ~TwoStructuresScratch() { fs::remove_all(folder); }
   std::string path(const std::string& name) const { return (folder / name).string(); }
 };
 
@@ -45,7 +45,7 @@ struct Scratch {
 
 TEST_CASE("termes render --format iso draws SVG, and PNG through rsvg-convert",
           "[cli][render][iso]") {
-  const Scratch scratch;
+  const TwoStructuresScratch scratch;
   const ProgramRun svg = run_termes("render " + scratch.path("s.txt") + " " +
                                     scratch.path("s-map.json") + " --format iso --quiet");
   REQUIRE(svg.status == 0);
@@ -64,7 +64,7 @@ TEST_CASE("termes render --format iso draws SVG, and PNG through rsvg-convert",
 
 TEST_CASE("termes render --format iso refuses what it cannot draw, with exit 2",
           "[cli][render][iso]") {
-  const Scratch scratch;
+  const TwoStructuresScratch scratch;
   const ProgramRun ascii_png =
       run_termes("render " + scratch.path("s.txt") + " --output " + scratch.path("a.png"));
   CHECK(ascii_png.status == 2);
@@ -94,7 +94,7 @@ TEST_CASE("termes render --format iso refuses what it cannot draw, with exit 2",
 
 TEST_CASE("termes simulate --replay writes the page and leaves the CSV as it was",
           "[cli][simulate][replay]") {
-  const Scratch scratch;
+  const TwoStructuresScratch scratch;
   const std::string simulate = "simulate " + scratch.path("s.txt") + " " +
                                scratch.path("s-map.json") + " --robots 3 --runs 2";
   const ProgramRun plain = run_termes(simulate);
@@ -127,7 +127,7 @@ TEST_CASE("termes simulate --replay writes the page and leaves the CSV as it was
 
 TEST_CASE("termes simulate --replay and --compare refuse bad input with exit 2",
           "[cli][simulate][replay]") {
-  const Scratch scratch;
+  const TwoStructuresScratch scratch;
   const std::string simulate =
       "simulate " + scratch.path("s.txt") + " " + scratch.path("s-map.json");
   const ProgramRun alone = run_termes(simulate + " --compare " + scratch.path("s-map.json"));

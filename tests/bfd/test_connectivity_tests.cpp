@@ -6,16 +6,12 @@
 #include <catch2/catch.hpp>
 
 #include "bfd_variants.hpp"
+#include "support/structure_text.hpp"
 
 using namespace termes;
 using namespace termes::bfd;
 using namespace termes::bfd::testing;
-
-namespace {
-
-Structure parse(const std::string& text) { return parse_structure(text, "test"); }
-
-}  // namespace
+using termes::testing::parse;
 
 TEST_CASE("planar and spanning-tree tests agree with breadth-first connectivity on random "
           "removals",

@@ -8,14 +8,14 @@
 #include <catch2/catch.hpp>
 
 #include "bfd_variants.hpp"
+#include "support/structure_text.hpp"
 
 using namespace termes;
 using namespace termes::bfd;
 using namespace termes::bfd::testing;
+using termes::testing::parse;
 
 namespace {
-
-Structure parse(const std::string& text) { return parse_structure(text, "test"); }
 
 std::vector<Index> cells(const Structure& s, std::initializer_list<Cell> list) {
   std::vector<Index> out;

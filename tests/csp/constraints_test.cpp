@@ -11,8 +11,6 @@
 
 namespace {
 
-constexpr std::uint64_t queens_solutions[] = {0, 1, 0, 0, 2, 10, 4, 40, 92};
-
 // N-Queens as ONE partial constraint with incremental state: which columns and diagonals are
 // taken. It rejects a queen attacking an earlier one, and undoes its bookkeeping on backtrack.
 class QueensNoAttack final : public csp::PartialConstraint {
@@ -92,7 +90,7 @@ TEST_CASE("a partial constraint alone solves N-Queens and is undone on backtrack
     for (const csp_test::Configuration& configuration : csp_test::all_configurations(true)) {
       INFO("N=" << n << " " << configuration.describe());
       const csp::SolveResult result = csp::count_solutions(model, configuration.options());
-      CHECK(result.statistics.solutions == queens_solutions[n]);
+      CHECK(result.statistics.solutions == csp_test::queens_solutions[n]);
       CHECK(constraint.is_clear());
       CHECK_FALSE(log->contract_broken);
       CHECK(log->accepted.empty());
@@ -173,7 +171,7 @@ TEST_CASE("a custom propagator prunes through the engine and is undone", "[csp][
       for (const csp_test::Configuration& configuration : csp_test::all_configurations(false)) {
         INFO("N=" << n << " " << configuration.describe());
         const csp::SolveResult result = solver.solve(configuration.options());
-        CHECK(result.statistics.solutions == queens_solutions[n]);
+        CHECK(result.statistics.solutions == csp_test::queens_solutions[n]);
         CHECK(result.statistics.propagator_runs > 0);
       }
     }

@@ -7,12 +7,6 @@
 #include "example_models.hpp"
 #include "test_support.hpp"
 
-namespace {
-
-constexpr std::uint64_t queens_solutions[] = {0, 1, 0, 0, 2, 10, 4, 40, 92, 352, 724};
-
-}  // namespace
-
 TEST_CASE("N-Queens counts for N=4..10 in every propagation, ordering and branching",
           "[csp][nqueens]") {
   for (const csp_test::Configuration& configuration : csp_test::all_configurations(true)) {
@@ -21,7 +15,7 @@ TEST_CASE("N-Queens counts for N=4..10 in every propagation, ordering and branch
       csp::Model model = csp_examples::make_queens_model(n);
       const csp::SolveResult result = csp::count_solutions(model, configuration.options());
       CHECK(result.complete());
-      CHECK(result.statistics.solutions == queens_solutions[n]);
+      CHECK(result.statistics.solutions == csp_test::queens_solutions[n]);
       // Exhaustive search: every leaf is a failure or a solution, every other node a choice
       // point whose alternatives after the first are backtracks.
       const std::uint64_t leaves = result.statistics.failures + result.statistics.solutions;

@@ -2,6 +2,7 @@
 // Shared helpers of the csp tests: the matrix of solver configurations and a brute-force
 // enumerator that serves as the independent checker of the engine.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -9,6 +10,9 @@
 #include "csp/csp.hpp"
 
 namespace csp_test {
+
+/// The number of solutions of N-Queens, indexed by N for N = 1..10 (entry 0 is not used).
+inline constexpr std::uint64_t queens_solutions[] = {0, 1, 0, 0, 2, 10, 4, 40, 92, 352, 724};
 
 /// One combination of the solver's search settings.
 struct Configuration {

@@ -47,10 +47,19 @@ inline ProgramRun run_program(const std::string& command_line) {
   return run;
 }
 
+// The `termes` program of this build and the bundled examples (docs/examples/), for the CLI tests.
+inline const std::string termes_cli = TERMES_BINARY_DIR "/apps/termes/termes";
+inline const std::string examples = TERMES_SOURCE_DIR "/docs/examples/";
+
+// Writes TEXT to the file PATH as it is (binary), replacing the file.
+inline void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
 // Runs the `termes` program of this build with these arguments (CLI tests; the test executables
 // are compiled with TERMES_BINARY_DIR).
 inline ProgramRun run_termes(const std::string& arguments) {
-  return run_program(std::string(TERMES_BINARY_DIR "/apps/termes/termes ") + arguments);
+  return run_program(termes_cli + " " + arguments);
 }
 
 }  // namespace termes::testing

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/brute_force.hpp"
+#include "support/structure_text.hpp"
 #include "termes/certificates.hpp"
 #include "termes/random.hpp"
 #include "termes/structure_format.hpp"
@@ -10,10 +11,7 @@
 
 using namespace termes;
 using termes::testing::brute_force_map;
-
-namespace {
-Structure parse(const char* text) { return parse_structure(text, "test"); }
-}  // namespace
+using termes::testing::parse;
 
 TEST_CASE("disconnected: a location no traversable step reaches", "[certificates]") {
   const Structure s = parse("1S 1 1\n1 3 1\n1 1 1E\n");

@@ -22,6 +22,7 @@
 #include "bfd/registry.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_structure.hpp"
+#include "support/structure_text.hpp"
 #include "termes/edge_csp.hpp"
 #include "termes/generators.hpp"
 #include "termes/location_csp.hpp"
@@ -30,6 +31,7 @@
 
 using namespace termes;
 using termes::testing::brute_force_map;
+using termes::testing::parse;
 using termes::testing::random_structure;
 
 namespace {
@@ -41,8 +43,6 @@ const Compiler& compiler_named(const std::string& name) {
   if (compiler == nullptr) throw std::logic_error("no compiler named " + name);
   return *compiler;
 }
-
-Structure parse(const char* text) { return parse_structure(text, "test"); }
 
 // Compiles `s` with both CSP compilers and compares with the oracle. Returns a description of
 // the first disagreement, or an empty string. A limit may make a compiler undecided; with
