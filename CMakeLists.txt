@@ -55,7 +55,14 @@ set_target_properties(CaDiCaL::cadical PROPERTIES IMPORTED_LOCATION ${CADICAL_LI
 add_subdirectory(csp)
 add_subdirectory(termes)
 add_subdirectory(bfd)
-add_subdirectory(apps)
+# Build time (docs/results.md, "CI"): every file of the command-line programs includes CLI11,
+# whose header-only parser each file compiles anew (up to 110 s a file in the asan preset, 20 s
+# in Release). Their files are compiled as unity builds: one translation unit per program of up
+# to 8 files, so CLI11 is compiled once per program.
+block(SCOPE_FOR VARIABLES)
+  set(CMAKE_UNITY_BUILD ON)
+  add_subdirectory(apps)
+endblock()
 add_subdirectory(bench)
 
 if(TERMES_BUILD_TESTS)

@@ -11,6 +11,12 @@ function(termes_add_test_executable name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE
     TERMES_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TERMES_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # Build time (docs/results.md, "CI"): the test files of one executable are compiled as a few
+  # unity files of up to 8 sources each, so the Catch2 header and the heavy headers of the
+  # libraries (Boost.Graph, Eigen, fmt, nlohmann/json) are parsed, and their templates
+  # instantiated and optimised, once per batch rather than once per file. The files of a batch
+  # share one translation unit: helpers in anonymous namespaces need distinct names.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing.
   catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests)
 endfunction()
