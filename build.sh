@@ -8,18 +8,20 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# Debian 12 packages the project needs (build tools, libraries, gnuplot for the plots,
-# pybind11 with Debian's python3, numpy, networkx and pytest for the Python module of python/,
-# rsvg-convert for `termes render --output FILE.png`, and Chromium, in which the browser test
-# checks the replay page and the isometric pictures; docs/visual.md).
-packages=(build-essential cmake libboost-graph-dev libeigen3-dev catch2 libfmt-dev libcli11-dev
+# Debian 12 packages the project needs (build tools, Ninja being the generator of the presets,
+# libraries, gnuplot for the plots, pybind11 with Debian's python3, numpy, networkx and pytest
+# for the Python module of python/, rsvg-convert for `termes render --output FILE.png`, and
+# Chromium, in which the browser test checks the replay page and the isometric pictures;
+# docs/visual.md).
+packages=(build-essential cmake ninja-build libboost-graph-dev libeigen3-dev catch2 libfmt-dev libcli11-dev
           nlohmann-json3-dev libnlopt-cxx-dev libcadical-dev libmimalloc-dev gnuplot-nox
           pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-networkx
           librsvg2-bin chromium)
 
 # What ./build.sh sanitizers needs on top: clang++ with libFuzzer and the sanitizer runtimes,
-# and llvm-symbolizer for readable stack traces.
-sanitizer_packages=(clang libclang-rt-14-dev llvm-14)
+# llvm-symbolizer for readable stack traces, and lld, the linker of the asan and fuzz presets
+# (faster than GNU ld on their large instrumented programs).
+sanitizer_packages=(clang libclang-rt-14-dev llvm-14 lld)
 
 # install_missing PACKAGE...: installs those of the packages that are not installed yet.
 install_missing() {
@@ -36,8 +38,19 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
 }
 
+# configure PRESET: cmake --preset PRESET. A build folder configured before the presets chose
+# Ninja (Unix Makefiles) cannot switch generators in place; its cache is dropped first.
+configure() {
+  local cache="build/$1/CMakeCache.txt"
+  if [ -f "$cache" ] && ! grep -q "^CMAKE_GENERATOR:INTERNAL=Ninja$" "$cache"; then
+    echo "build.sh: build/$1 was configured for another generator; configuring it afresh for Ninja"
+    rm -rf "$cache" "build/$1/CMakeFiles"
+  fi
+  cmake --preset "$1" >/dev/null
+}
+
 build() {
-  cmake --preset release >/dev/null
+  configure release
   cmake --build --preset release -j "$(nproc)"
 }
 
@@ -95,10 +108,10 @@ case "${1:-}" in
     ;;
   sanitizers)
     install_missing "${packages[@]}" "${sanitizer_packages[@]}"
-    cmake --preset asan >/dev/null
+    configure asan
     cmake --build --preset asan -j "$(nproc)"
     ctest --preset asan
-    cmake --preset fuzz >/dev/null
+    configure fuzz
     cmake --build --preset fuzz -j "$(nproc)"
     run_fuzzers
     ;;
