@@ -4,7 +4,7 @@
 // tree), and by the connectivity check before disassembly.
 #pragma once
 
-#include "bfd/disassembly.hpp"
+#include "bfd/removal_state.hpp"
 #include "termes/model/grid.hpp"
 
 namespace termes::bfd {
