@@ -144,11 +144,12 @@ void planar_4096(int runs) {
   const double locations = static_cast<double>(s.location_count());
   std::printf("bfd-planar   4096^2 %zu locations: median %.3f s wall, %.3f s cpu over %d runs\n",
               s.location_count(), median(wall), median(cpu), runs);
-  std::printf("peak RSS after compiling (before validation): %llu KiB = %.1f bytes/location "
-              "(of which before compiling, structure and generator: %llu KiB = %.1f "
-              "bytes/location)\n",
-              static_cast<unsigned long long>(peak_kb), peak_kb * 1024.0 / locations,
-              static_cast<unsigned long long>(before_kb), before_kb * 1024.0 / locations);
+  std::printf(
+      "peak RSS after compiling (before validation): %llu KiB = %.1f bytes/location "
+      "(of which before compiling, structure and generator: %llu KiB = %.1f "
+      "bytes/location)\n",
+      static_cast<unsigned long long>(peak_kb), peak_kb * 1024.0 / locations,
+      static_cast<unsigned long long>(before_kb), before_kb * 1024.0 / locations);
 }
 
 void ratio(const std::vector<std::uint32_t>& sizes, int runs) {
@@ -175,8 +176,9 @@ void ratio(const std::vector<std::uint32_t>& sizes, int runs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The BFD compilers on flat squares against the targets of their issue "
-               "(docs/results.md)"};
+  CLI::App app{
+      "The BFD compilers on flat squares against the targets of their issue "
+      "(docs/results.md)"};
   int runs = 5;
   std::vector<std::string> cases{"planar-4096", "planar", "bfd", "bfd0", "ratio"};
   app.add_option("--runs", runs, "runs per size; the median is reported")

@@ -21,16 +21,16 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "bfd/greedy.hpp"
 #include "bfd/registry.hpp"
 #include "bfd/removal_search.hpp"
 #include "termes/compilers/exact/certificates.hpp"
 #include "termes/generators/generators.hpp"
-#include "termes/model/random.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/random.hpp"
 
 using namespace termes;
 
@@ -50,7 +50,7 @@ struct Tally {
   std::uint64_t csp_disagreements = 0, csp_undecided = 0;
   std::uint64_t searched = 0, search_disagreements = 0, search_over_limit = 0;
   std::optional<Structure> smallest_over_limit;
-  std::map<std::string, std::uint64_t> decided_by;        // exact's deciding phase
+  std::map<std::string, std::uint64_t> decided_by;         // exact's deciding phase
   std::map<std::string, std::uint64_t> certificate_kinds;  // among the unbuildable
   std::map<std::string, std::uint64_t> greedy_failures;    // on buildable structures
   std::map<std::string, std::optional<Structure>> smallest_failure;
@@ -74,18 +74,23 @@ void study(const Structure& s, Tally& tally) {
   const bool buildable = exact.status == CompileStatus::map;
   ++(buildable ? tally.buildable : tally.unbuildable);
   if (!buildable)
-    if (const auto c = find_unbuildability_certificate(s)) ++tally.certificate_kinds[to_string(c->kind)];
+    if (const auto c = find_unbuildability_certificate(s))
+      ++tally.certificate_kinds[to_string(c->kind)];
   CompileOptions quiet;
   quiet.parameters.emplace("explain-seconds", "0");
   const CompileResult sat = run_compiler(*registry.find("sat"), s, quiet);
-  if (sat.status == CompileStatus::undecided) ++tally.sat_undecided;
-  else if (sat.status != exact.status) ++tally.sat_disagreements;
+  if (sat.status == CompileStatus::undecided)
+    ++tally.sat_undecided;
+  else if (sat.status != exact.status)
+    ++tally.sat_disagreements;
   CompileOptions limited;
   limited.node_limit = 200000;
   for (const char* name : {"location-csp", "edge-csp"}) {
     const CompileResult r = run_compiler(*registry.find(name), s, limited);
-    if (r.status == CompileStatus::undecided) ++tally.csp_undecided;
-    else if (r.status != exact.status) ++tally.csp_disagreements;
+    if (r.status == CompileStatus::undecided)
+      ++tally.csp_undecided;
+    else if (r.status != exact.status)
+      ++tally.csp_disagreements;
   }
   // The removal-order search applies where the certificates it assumes find nothing.
   if (!check_exits(s) && !check_connected(s) && !check_biconnected(s)) {
@@ -125,7 +130,8 @@ void exhaustive(std::uint32_t rows, std::uint32_t cols, Height max_h, Tally& tal
   for (std::uint64_t code = 0; code < codes; ++code) {
     Structure base(rows, cols);
     std::uint64_t rest = code;
-    for (Index i = 0; i < cells; ++i, rest /= max_h) base.set_height(i, static_cast<Height>(1 + rest % max_h));
+    for (Index i = 0; i < cells; ++i, rest /= max_h)
+      base.set_height(i, static_cast<Height>(1 + rest % max_h));
     for (Index start = 0; start < cells; ++start)
       for (const Cell exit : corners(rows, cols)) {
         if (base.index(exit) == start) continue;
@@ -139,13 +145,15 @@ void exhaustive(std::uint32_t rows, std::uint32_t cols, Height max_h, Tally& tal
 
 enum class Exits { corner, anywhere, several };
 
-void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, Exits exits, Tally& tally) {
+void sampled(std::uint32_t n, std::uint64_t samples, std::uint64_t seed, Exits exits,
+             Tally& tally) {
   const bool holes = exits != Exits::corner;
   Random random(seed);
   for (std::uint64_t k = 0; k < samples; ++k) {
     Structure s(n, n);
     for (Index i = 0; i < s.cell_count(); ++i)
-      s.set_height(i, holes && random.below(6) == 0 ? 0 : static_cast<Height>(random.between(1, 3)));
+      s.set_height(i,
+                   holes && random.below(6) == 0 ? 0 : static_cast<Height>(random.between(1, 3)));
     std::vector<Index> locations;
     for (Index i = 0; i < s.cell_count(); ++i)
       if (s.is_location(i)) locations.push_back(i);
@@ -191,7 +199,8 @@ void terrain(std::uint32_t n, double holes, std::uint64_t samples, std::uint64_t
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Completeness study: how often breadth-first disassembly fails on buildable structures"};
+  CLI::App app{
+      "Completeness study: how often breadth-first disassembly fails on buildable structures"};
   std::string class_name = "3x3";
   std::uint64_t samples = 20000, seed = 1;
   std::uint32_t size = 10;
@@ -207,13 +216,20 @@ int main(int argc, char** argv) {
 
   const auto begin = std::chrono::steady_clock::now();
   Tally tally;
-  if (class_name == "3x3") exhaustive(3, 3, 3, tally);
-  else if (class_name == "3x4") exhaustive(3, 4, 2, tally);
-  else if (class_name == "random4") sampled(4, samples, seed, Exits::corner, tally);
-  else if (class_name == "random5") sampled(5, samples, seed, Exits::corner, tally);
-  else if (class_name == "holes5") sampled(5, samples, seed, Exits::anywhere, tally);
-  else if (class_name == "exits5") sampled(5, samples, seed, Exits::several, tally);
-  else terrain(size, holes, samples, seed, tally);
+  if (class_name == "3x3")
+    exhaustive(3, 3, 3, tally);
+  else if (class_name == "3x4")
+    exhaustive(3, 4, 2, tally);
+  else if (class_name == "random4")
+    sampled(4, samples, seed, Exits::corner, tally);
+  else if (class_name == "random5")
+    sampled(5, samples, seed, Exits::corner, tally);
+  else if (class_name == "holes5")
+    sampled(5, samples, seed, Exits::anywhere, tally);
+  else if (class_name == "exits5")
+    sampled(5, samples, seed, Exits::several, tally);
+  else
+    terrain(size, holes, samples, seed, tally);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 
@@ -229,12 +245,13 @@ int main(int argc, char** argv) {
   std::printf("  CSP compilers (node limit 200000): %llu disagreements, %llu undecided runs\n",
               static_cast<unsigned long long>(tally.csp_disagreements),
               static_cast<unsigned long long>(tally.csp_undecided));
-  std::printf("  removal-order search (limit %llu removals): %llu searched, %llu disagreements, "
-              "%llu over the limit\n",
-              static_cast<unsigned long long>(search_limit),
-              static_cast<unsigned long long>(tally.searched),
-              static_cast<unsigned long long>(tally.search_disagreements),
-              static_cast<unsigned long long>(tally.search_over_limit));
+  std::printf(
+      "  removal-order search (limit %llu removals): %llu searched, %llu disagreements, "
+      "%llu over the limit\n",
+      static_cast<unsigned long long>(search_limit),
+      static_cast<unsigned long long>(tally.searched),
+      static_cast<unsigned long long>(tally.search_disagreements),
+      static_cast<unsigned long long>(tally.search_over_limit));
   if (tally.smallest_over_limit)
     std::printf("  smallest structure needing more (%zu locations):\n%s",
                 tally.smallest_over_limit->location_count(),
@@ -256,7 +273,9 @@ int main(int argc, char** argv) {
     std::printf("  %s fails on %llu of %llu buildable (%.3f%%)\n", name.c_str(),
                 static_cast<unsigned long long>(failures),
                 static_cast<unsigned long long>(tally.buildable),
-                tally.buildable ? 100.0 * static_cast<double>(failures) / static_cast<double>(tally.buildable) : 0.0);
+                tally.buildable
+                    ? 100.0 * static_cast<double>(failures) / static_cast<double>(tally.buildable)
+                    : 0.0);
     if (const auto& smallest = tally.smallest_failure[name])
       std::printf("  smallest such structure (%zu locations):\n%s", smallest->location_count(),
                   format_structure(*smallest).c_str());

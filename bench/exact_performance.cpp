@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   CompileOptions limited;
   limited.time_limit_seconds = 10;
   for (const std::uint32_t n : sizes)
-    for (const Family family : {Family::random_buildable, Family::random_unbuildable, Family::rafts}) {
+    for (const Family family :
+         {Family::random_buildable, Family::random_unbuildable, Family::rafts}) {
       std::vector<double> times;
       int decided = 0;
       const int count = family == Family::rafts ? 1 : seeds;

@@ -23,7 +23,8 @@ double median_seconds(int repetitions, F&& f) {
   for (int k = 0; k < repetitions; ++k) {
     const auto begin = std::chrono::steady_clock::now();
     f();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+    times.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
@@ -35,15 +36,14 @@ void measure(const std::vector<std::uint32_t>& sides) {
       const termes::GeneratedStructure g = termes::generate(family, {n, 1, 7});
       const double locations = static_cast<double>(g.structure.location_count());
       bool valid = false;
-      const double validate = median_seconds(3, [&] {
-        valid = termes::validate_map(g.structure, *g.witness).valid();
-      });
+      const double validate =
+          median_seconds(3, [&] { valid = termes::validate_map(g.structure, *g.witness).valid(); });
       std::string json;
-      const double write = median_seconds(1, [&] { json = termes::format_map_json(g.structure, *g.witness); });
+      const double write =
+          median_seconds(1, [&] { json = termes::format_map_json(g.structure, *g.witness); });
       bool same = false;
-      const double read = median_seconds(1, [&] {
-        same = termes::parse_map_json(json, "bench.json").map == *g.witness;
-      });
+      const double read = median_seconds(
+          1, [&] { same = termes::parse_map_json(json, "bench.json").map == *g.witness; });
       std::printf(
           "%-16s n=%-5u locations=%-9.0f validate=%.3f s (%.1f ns/location, %s)  "
           "json: %.0f MB, write %.2f s, read %.2f s (%s)  peak_rss=%.0f MB\n",
@@ -59,10 +59,13 @@ void measure(const std::vector<std::uint32_t>& sides) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The shared validator and the map JSON reader/writer on large flat and random "
-               "buildable squares (medians of 3 validations)"};
+  CLI::App app{
+      "The shared validator and the map JSON reader/writer on large flat and random "
+      "buildable squares (medians of 3 validations)"};
   std::vector<std::uint32_t> sides{1024, 4096};
-  app.add_option("sides", sides, "square sides")->check(CLI::Range(2u, 65536u))->capture_default_str();
+  app.add_option("sides", sides, "square sides")
+      ->check(CLI::Range(2u, 65536u))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     measure(sides);

@@ -27,6 +27,14 @@ foreach(folder csp termes bfd apps browser)
   endif()
 endforeach()
 
+# The layout of .clang-format (Debian's clang-format 14; build.sh installs it). Skipped without it.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME sources_follow_clang_format
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+endif()
+
 add_test(NAME test_names_have_no_semicolons
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)

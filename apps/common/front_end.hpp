@@ -8,8 +8,8 @@
 #include <exception>
 #include <functional>
 #include <ios>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <new>
 #include <optional>
@@ -28,11 +28,11 @@ enum class ExitStatus : int {
   // A negative answer that is not an error: validate, an invalid map; simulate, a run that did
   // not complete; csp-examples, no solution; termes-bench, a run that crashed.
   negative_answer = 1,
-  bad_input = 2,        // bad input, usage, or a file that cannot be used
-  internal_error = 3,   // a bug: please report it with the input
+  bad_input = 2,       // bad input, usage, or a file that cannot be used
+  internal_error = 3,  // a bug: please report it with the input
   unbuildable = 10,
-  undecided = 11,       // a limit was reached (time, nodes, memory)
-  out_of_memory = 12,   // the machine ran out of memory (no --memory-limit)
+  undecided = 11,      // a limit was reached (time, nodes, memory)
+  out_of_memory = 12,  // the machine ran out of memory (no --memory-limit)
 };
 
 // The status as the process's exit code.
@@ -100,8 +100,9 @@ inline CLI::Validator whole_number(std::uint64_t low, std::uint64_t high) {
         const std::string shown = text.size() > 24 ? text.substr(0, 24) + "..." : text;
         if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
           return "expected " + range() + ", got '" + shown + "'";
-        if (text.size() > 20) return "expected " + range() + ", got a number with " +
-                                     std::to_string(text.size()) + " digits";
+        if (text.size() > 20)
+          return "expected " + range() + ", got a number with " + std::to_string(text.size()) +
+                 " digits";
         const unsigned long long value = std::stoull(text);  // at most 20 digits: may overflow
         if (text.size() == 20 && text > "18446744073709551615")
           return "expected " + range() + ", got a number too large";
@@ -156,8 +157,8 @@ int run(const char* program, Work&& work) {
       std::cerr << e.what() << '\n';
       return exit_code(ExitStatus::bad_input);
     }
-    std::cerr << program << ": internal error (a bug; please report it with the input): "
-              << e.what() << '\n';
+    std::cerr << program
+              << ": internal error (a bug; please report it with the input): " << e.what() << '\n';
     return exit_code(ExitStatus::internal_error);
   }
 }

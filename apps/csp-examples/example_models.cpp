@@ -6,9 +6,8 @@
 namespace csp_examples {
 
 csp::Model make_queens_model(int n) {
-  if (n < 1) {
+  if (n < 1)
     throw std::invalid_argument("N-Queens: N must be at least 1, got " + std::to_string(n));
-  }
   csp::Model model;
   const std::vector<csp::Variable> rows =
       model.add_variables("q", static_cast<std::size_t>(n), 0, n - 1);
@@ -17,7 +16,8 @@ csp::Model make_queens_model(int n) {
       const int distance = j - i;
       const csp::Variable a = rows[static_cast<std::size_t>(i)];
       const csp::Variable b = rows[static_cast<std::size_t>(j)];
-      model.add_binary(a, b, [](csp::Value x, csp::Value y) { return x != y; }, "column");
+      model.add_binary(
+          a, b, [](csp::Value x, csp::Value y) { return x != y; }, "column");
       model.add_binary(
           a, b, [distance](csp::Value x, csp::Value y) { return x != y + distance; }, "diagonal");
       model.add_binary(
@@ -37,9 +37,8 @@ Graph australia_graph() {
 
 Graph petersen_graph() {
   Graph graph{"petersen", {}, {}};
-  for (std::uint32_t i = 0; i < 10; ++i) {
+  for (std::uint32_t i = 0; i < 10; ++i)
     graph.vertex_names.push_back((i < 5 ? "outer" : "inner") + std::to_string(i % 5));
-  }
   for (std::uint32_t i = 0; i < 5; ++i) {
     graph.edges.emplace_back(i, (i + 1) % 5);          // outer 5-cycle
     graph.edges.emplace_back(i, i + 5);                // spokes
@@ -55,9 +54,7 @@ std::vector<std::string_view> split_words(std::string_view line) {
   std::size_t position = 0;
   while (position < line.size()) {
     const std::size_t start = line.find_first_not_of(" \t\r", position);
-    if (start == std::string_view::npos) {
-      break;
-    }
+    if (start == std::string_view::npos) break;
     const std::size_t end = std::min(line.find_first_of(" \t\r", start), line.size());
     words.push_back(line.substr(start, end - start));
     position = end;
@@ -68,10 +65,8 @@ std::vector<std::string_view> split_words(std::string_view line) {
 std::uint64_t parse_count(std::string_view word, const std::string& where, const char* what) {
   std::uint64_t value = 0;
   const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (error != std::errc{} || end != word.data() + word.size()) {
-    throw std::invalid_argument(where + ": expected " + what + ", got '" + std::string(word) +
-                                "'");
-  }
+  if (error != std::errc{} || end != word.data() + word.size())
+    throw std::invalid_argument(where + ": expected " + what + ", got '" + std::string(word) + "'");
   return value;
 }
 
@@ -88,25 +83,18 @@ Graph parse_dimacs_graph(std::string_view text, const std::string& source) {
     ++line_number;
     const std::string where = source + ":" + std::to_string(line_number);
     const std::vector<std::string_view> words = split_words(line);
-    if (words.empty() || words[0] == "c") {
-      continue;
-    }
+    if (words.empty() || words[0] == "c") continue;
     if (words[0] == "p") {
-      if (seen_problem_line || words.size() != 4 || words[1] != "edge") {
+      if (seen_problem_line || words.size() != 4 || words[1] != "edge")
         throw std::invalid_argument(where + ": expected one problem line 'p edge VERTICES EDGES'");
-      }
       const std::uint64_t vertices = parse_count(words[2], where, "a vertex count");
-      if (vertices == 0 || vertices > 1'000'000) {
+      if (vertices == 0 || vertices > 1'000'000)
         throw std::invalid_argument(where + ": the vertex count must be in 1..1000000");
-      }
-      for (std::uint64_t v = 1; v <= vertices; ++v) {
-        graph.vertex_names.push_back(std::to_string(v));
-      }
+      for (std::uint64_t v = 1; v <= vertices; ++v) graph.vertex_names.push_back(std::to_string(v));
       seen_problem_line = true;
     } else if (words[0] == "e") {
-      if (!seen_problem_line || words.size() != 3) {
+      if (!seen_problem_line || words.size() != 3)
         throw std::invalid_argument(where + ": expected 'e U V' after the 'p edge' line");
-      }
       const std::uint64_t u = parse_count(words[1], where, "a vertex number");
       const std::uint64_t v = parse_count(words[2], where, "a vertex number");
       const std::size_t count = graph.vertex_names.size();
@@ -115,31 +103,29 @@ Graph parse_dimacs_graph(std::string_view text, const std::string& source) {
                                     std::to_string(v) + " must join two different vertices in 1.." +
                                     std::to_string(count));
       }
-      graph.edges.emplace_back(static_cast<std::uint32_t>(u - 1), static_cast<std::uint32_t>(v - 1));
+      graph.edges.emplace_back(static_cast<std::uint32_t>(u - 1),
+                               static_cast<std::uint32_t>(v - 1));
     } else {
       throw std::invalid_argument(where + ": expected a line starting with 'c', 'p' or 'e', got '" +
                                   std::string(words[0]) + "'");
     }
   }
-  if (!seen_problem_line) {
-    throw std::invalid_argument(source + ": no 'p edge VERTICES EDGES' line");
-  }
+  if (!seen_problem_line) throw std::invalid_argument(source + ": no 'p edge VERTICES EDGES' line");
   return graph;
 }
 
 csp::Model make_colouring_model(const Graph& graph, int colours) {
   if (colours < 1 || colours > 1'000'000) {
-    throw std::invalid_argument("graph colouring: the number of colours must be in 1..1000000, got " +
-                                std::to_string(colours));
+    throw std::invalid_argument(
+        "graph colouring: the number of colours must be in 1..1000000, got " +
+        std::to_string(colours));
   }
   csp::Model model;
-  for (const std::string& name : graph.vertex_names) {
-    model.add_variable(name, 0, colours - 1);
-  }
+  for (const std::string& name : graph.vertex_names) model.add_variable(name, 0, colours - 1);
   for (const auto& [u, v] : graph.edges) {
-    model.add_binary(csp::Variable{u}, csp::Variable{v},
-                     [](csp::Value a, csp::Value b) { return a != b; },
-                     graph.vertex_names[u] + "!=" + graph.vertex_names[v]);
+    model.add_binary(
+        csp::Variable{u}, csp::Variable{v}, [](csp::Value a, csp::Value b) { return a != b; },
+        graph.vertex_names[u] + "!=" + graph.vertex_names[v]);
   }
   return model;
 }
@@ -158,9 +144,8 @@ SudokuGrid parse_sudoku(std::string_view text, const std::string& source) {
       in_comment = false;
       continue;
     }
-    if (in_comment || c == ' ' || c == '\t' || c == '\r' || c == '|' || c == '-' || c == '+') {
+    if (in_comment || c == ' ' || c == '\t' || c == '\r' || c == '|' || c == '-' || c == '+')
       continue;
-    }
     if (c == '#') {
       in_comment = true;
       continue;
@@ -207,21 +192,19 @@ csp::Model make_sudoku_model(const SudokuGrid& grid) {
     name += 'c';
     name += std::to_string(cell % 9 + 1);
     const int given = grid[static_cast<std::size_t>(cell)];
-    if (given == 0) {
+    if (given == 0)
       model.add_variable(name, 1, 9);
-    } else {
+    else
       model.add_variable(name, given, given);
-    }
   }
   const auto peers = [](int a, int b) {
-    return a / 9 == b / 9 || a % 9 == b % 9 ||
-           (a / 27 == b / 27 && (a % 9) / 3 == (b % 9) / 3);
+    return a / 9 == b / 9 || a % 9 == b % 9 || (a / 27 == b / 27 && (a % 9) / 3 == (b % 9) / 3);
   };
   for (std::uint32_t a = 0; a < 81; ++a) {
     for (std::uint32_t b = a + 1; b < 81; ++b) {
       if (peers(static_cast<int>(a), static_cast<int>(b))) {
-        model.add_binary(csp::Variable{a}, csp::Variable{b},
-                         [](csp::Value x, csp::Value y) { return x != y; });
+        model.add_binary(
+            csp::Variable{a}, csp::Variable{b}, [](csp::Value x, csp::Value y) { return x != y; });
       }
     }
   }

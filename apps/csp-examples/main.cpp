@@ -9,8 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "front_end.hpp"
 #include <fmt/core.h>
+#include "front_end.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -48,12 +48,11 @@ void add_choice(CLI::App& command, const std::string& name, Enum& target,
                 const std::map<std::string, Enum>& choices, const std::string& description,
                 const std::string& default_word) {
   std::vector<std::string> words;
-  for (const auto& entry : choices) {
-    words.push_back(entry.first);
-  }
-  command.add_option_function<std::string>(
-             name, [&target, choices](const std::string& word) { target = choices.at(word); },
-             description)
+  for (const auto& entry : choices) words.push_back(entry.first);
+  command
+      .add_option_function<std::string>(
+          name, [&target, choices](const std::string& word) { target = choices.at(word); },
+          description)
       ->check(CLI::IsMember(words))
       ->default_str(default_word);
 }
@@ -70,10 +69,10 @@ void add_search_options(CLI::App& command, SearchArguments& arguments) {
              "Variable ordering: input (lowest index), smallest-domain or mrv (lowest index on "
              "ties), domain-over-degree or domdeg (domain/degree, lowest index on ties)",
              "smallest-domain");
-  add_choice(command, "--propagation", arguments.propagation,
-             {{"fc", csp::Propagation::forward_checking},
-              {"mac", csp::Propagation::arc_consistency}},
-             "fc (forward checking) or mac (maintain arc consistency, AC-3)", "fc");
+  add_choice(
+      command, "--propagation", arguments.propagation,
+      {{"fc", csp::Propagation::forward_checking}, {"mac", csp::Propagation::arc_consistency}},
+      "fc (forward checking) or mac (maintain arc consistency, AC-3)", "fc");
   add_choice(command, "--branching", arguments.branching,
              {{"binary", csp::Branching::binary}, {"dway", csp::Branching::d_way}},
              "binary (x=v | x!=v, as Gecode) or dway (one child per value)", "binary");
@@ -107,15 +106,9 @@ csp::SolveOptions to_solve_options(const SearchArguments& arguments) {
   options.branching = arguments.branching;
   options.variable_order = arguments.ordering;
   options.value_order = arguments.values;
-  if (!arguments.all) {
-    options.limits.solutions = 1;
-  }
-  if (arguments.node_limit > 0) {
-    options.limits.nodes = arguments.node_limit;
-  }
-  if (arguments.time_limit > 0) {
-    options.limits.seconds = arguments.time_limit;
-  }
+  if (!arguments.all) options.limits.solutions = 1;
+  if (arguments.node_limit > 0) options.limits.nodes = arguments.node_limit;
+  if (arguments.time_limit > 0) options.limits.seconds = arguments.time_limit;
   return options;
 }
 
@@ -138,24 +131,27 @@ ExitStatus solve_and_report(csp::Model& model, const SearchArguments& arguments,
   const csp::SolveResult result = solver.solve(options);
   const csp::Statistics& s = result.statistics;
   if (!arguments.quiet) {
-  fmt::print("search: propagation={} ordering={} branching={} values={} status={}\n",
-             csp::to_string(options.propagation), csp::to_string(options.variable_order),
-             csp::to_string(options.branching), csp::to_string(options.value_order),
-             csp::to_string(result.status));
-  fmt::print("statistics: backtracks={} revisions={} constraint_checks={} propagator_runs={} "
-             "max_depth={}\n",
-             s.backtracks, s.revisions, s.constraint_checks, s.propagator_runs, s.max_depth);
+    fmt::print("search: propagation={} ordering={} branching={} values={} status={}\n",
+               csp::to_string(options.propagation), csp::to_string(options.variable_order),
+               csp::to_string(options.branching), csp::to_string(options.value_order),
+               csp::to_string(result.status));
+    fmt::print(
+        "statistics: backtracks={} revisions={} constraint_checks={} propagator_runs={} "
+        "max_depth={}\n",
+        s.backtracks, s.revisions, s.constraint_checks, s.propagator_runs, s.max_depth);
   }
-  fmt::print("solutions={} nodes={} failures={} seconds={:.6f}\n", s.solutions, s.nodes,
-             s.failures, s.seconds);
+  fmt::print("solutions={} nodes={} failures={} seconds={:.6f}\n", s.solutions, s.nodes, s.failures,
+             s.seconds);
   switch (result.status) {
     case csp::SearchStatus::solution_limit:
-    case csp::SearchStatus::stopped_by_callback: return ExitStatus::ok;
+    case csp::SearchStatus::stopped_by_callback:
+      return ExitStatus::ok;
     case csp::SearchStatus::exhausted:
       return s.solutions > 0 ? ExitStatus::ok : ExitStatus::negative_answer;
     case csp::SearchStatus::node_limit:
     case csp::SearchStatus::time_limit:
-    case csp::SearchStatus::cancelled: return ExitStatus::undecided;
+    case csp::SearchStatus::cancelled:
+      return ExitStatus::undecided;
   }
   return ExitStatus::internal_error;
 }
@@ -167,9 +163,7 @@ std::string read_input(const std::string& path) {
     return text.str();
   }
   std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    throw std::invalid_argument(path + ": cannot open the file for reading");
-  }
+  if (!file) throw std::invalid_argument(path + ": cannot open the file for reading");
   std::ostringstream text;
   text << file.rdbuf();
   return text.str();
@@ -177,8 +171,9 @@ std::string read_input(const std::string& path) {
 
 ExitStatus run_nqueens(int n, const SearchArguments& arguments) {
   csp::Model model = csp_examples::make_queens_model(n);
-  if (!arguments.quiet) fmt::print("nqueens: n={} variables={} binary_constraints={}\n", n, model.variable_count(),
-             model.binary_constraints().size());
+  if (!arguments.quiet)
+    fmt::print("nqueens: n={} variables={} binary_constraints={}\n", n, model.variable_count(),
+               model.binary_constraints().size());
   return solve_and_report(model, arguments, [n](const csp::DomainView& solution) {
     std::string line = "solution: columns";
     for (std::uint32_t row = 0; row < static_cast<std::uint32_t>(n); ++row) {
@@ -191,16 +186,16 @@ ExitStatus run_nqueens(int n, const SearchArguments& arguments) {
 ExitStatus run_colouring(const std::string& graph_name, int colours,
                          const SearchArguments& arguments) {
   csp_examples::Graph graph;
-  if (graph_name == "australia") {
+  if (graph_name == "australia")
     graph = csp_examples::australia_graph();
-  } else if (graph_name == "petersen") {
+  else if (graph_name == "petersen")
     graph = csp_examples::petersen_graph();
-  } else {
+  else
     graph = csp_examples::parse_dimacs_graph(read_input(graph_name), graph_name);
-  }
   csp::Model model = csp_examples::make_colouring_model(graph, colours);
-  if (!arguments.quiet) fmt::print("colouring: graph={} vertices={} edges={} colours={}\n", graph.name,
-             graph.vertex_names.size(), graph.edges.size(), colours);
+  if (!arguments.quiet)
+    fmt::print("colouring: graph={} vertices={} edges={} colours={}\n", graph.name,
+               graph.vertex_names.size(), graph.edges.size(), colours);
   return solve_and_report(model, arguments, [&](const csp::DomainView& solution) {
     std::string line = "solution:";
     for (std::uint32_t v = 0; v < graph.vertex_names.size(); ++v) {
@@ -216,16 +211,12 @@ ExitStatus run_sudoku(const std::string& file, const std::string& bundled,
   std::string source = file;
   if (file.empty()) {
     source = "bundled:" + bundled;
-    for (const auto& [name, puzzle] : csp_examples::bundled_sudokus()) {
-      if (name == bundled) {
-        text = puzzle;
-      }
-    }
+    for (const auto& [name, puzzle] : csp_examples::bundled_sudokus())
+      if (name == bundled) text = puzzle;
     if (text.empty()) {
       std::string names;
-      for (const auto& entry : csp_examples::bundled_sudokus()) {
+      for (const auto& entry : csp_examples::bundled_sudokus())
         names += (names.empty() ? "" : ", ") + entry.first;
-      }
       throw std::invalid_argument("--bundled: unknown puzzle '" + bundled + "' (expected one of " +
                                   names + ")");
     }
@@ -234,8 +225,9 @@ ExitStatus run_sudoku(const std::string& file, const std::string& bundled,
   }
   const csp_examples::SudokuGrid grid = csp_examples::parse_sudoku(text, source);
   csp::Model model = csp_examples::make_sudoku_model(grid);
-  if (!arguments.quiet) fmt::print("sudoku: puzzle={} givens={}\n", source,
-             81 - std::count(grid.begin(), grid.end(), 0));
+  if (!arguments.quiet)
+    fmt::print("sudoku: puzzle={} givens={}\n", source,
+               81 - std::count(grid.begin(), grid.end(), 0));
   return solve_and_report(model, arguments, [](const csp::DomainView& solution) {
     fmt::print("solution:\n");
     for (std::uint32_t row = 0; row < 9; ++row) {
@@ -258,7 +250,8 @@ int main(int argc, char** argv) {
 
   SearchArguments queens_arguments;
   int queens = 0;
-  CLI::App* nqueens = app.add_subcommand("nqueens", "N-Queens: one queen per row, binary constraints");
+  CLI::App* nqueens =
+      app.add_subcommand("nqueens", "N-Queens: one queen per row, binary constraints");
   nqueens->add_option("N", queens, "Board size")->required()->check(CLI::Range(1, 10000));
   add_search_options(*nqueens, queens_arguments);
 
@@ -267,8 +260,9 @@ int main(int argc, char** argv) {
   int colours = 3;
   CLI::App* colouring = app.add_subcommand("colouring", "Graph colouring (alias: coloring)");
   colouring->alias("coloring");
-  colouring->add_option("GRAPH", graph,
-                        "australia, petersen, or a DIMACS edge file ('-': standard input)")
+  colouring
+      ->add_option("GRAPH", graph,
+                   "australia, petersen, or a DIMACS edge file ('-': standard input)")
       ->default_str("australia");
   colouring->add_option("--colours,--colors", colours, "Number of colours")
       ->default_str("3")

@@ -15,8 +15,8 @@
 
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "front_end.hpp"
 
@@ -155,9 +155,8 @@ std::vector<scaling::Series> plan_series(const BenchOptions& options, const CLI:
   if (!options.compilers.empty()) compilers = available.select(options.compilers);
   if (compilers.empty())
     throw std::invalid_argument(
-        options.experiment.empty()
-            ? "--compiler is required: a registered name or all (see --help)"
-            : "no compiler is registered in this build");
+        options.experiment.empty() ? "--compiler is required: a registered name or all (see --help)"
+                                   : "no compiler is registered in this build");
   if (!options.families.empty()) families = select_families(options.families);
 
   std::vector<std::uint32_t> ladder = scaling::default_ladder(max_locations);
@@ -213,8 +212,8 @@ std::string unfinished_note(const scaling::Series& series, const scaling::RunRec
       skipped += fmt::format("{}size{} {}", skipped.empty() ? "" : " and ",
                              larger.size() > 1 ? "s" : "", fmt::join(larger, " "));
   }
-  return fmt::format("termes-bench: {} {} size {} run {}: {}{}{}", record.compiler,
-                     record.family, record.size, record.run, to_string(record.status),
+  return fmt::format("termes-bench: {} {} size {} run {}: {}{}{}", record.compiler, record.family,
+                     record.size, record.run, to_string(record.status),
                      record.note.empty() ? "" : " (" + record.note + ")",
                      skipped.empty() ? "" : "; skipping " + skipped);
 }
@@ -254,13 +253,13 @@ ExitStatus run_bench(const BenchOptions& options, const std::vector<scaling::Ser
         request.explanation_seconds = settings.explanation_seconds;
         progress.start_run(++run_number, request, settings.runs);
         scaling::RunRecord record = scaling::run_isolated(
-            request, [&](scaling::RunPhase phase, double seconds) {
-              progress.update(phase, seconds);
-            });
+            request,
+            [&](scaling::RunPhase phase, double seconds) { progress.update(phase, seconds); });
         progress.clear();
         csv << scaling::format_csv_row(record) << '\n' << std::flush;
-        if (!csv) throw InputError(options.csv_path.empty() ? "-" : options.csv_path, 0, 0,
-                                   "cannot write the CSV");
+        if (!csv)
+          throw InputError(options.csv_path.empty() ? "-" : options.csv_path, 0, 0,
+                           "cannot write the CSV");
         if (!scaling::finished(record.status)) {
           series_stopped = !options.keep_going;
           some_run_crashed = some_run_crashed || record.status == scaling::RunStatus::crash;
@@ -367,8 +366,9 @@ void add_options(CLI::App& app, BenchOptions& options) {
 void check_combinations(const BenchOptions& options) {
   if (!options.summarize_paths.empty() &&
       (!options.compilers.empty() || !options.experiment.empty()))
-    throw std::invalid_argument("--summarize reads existing CSVs; it cannot be combined with "
-                                "--compiler or --experiment");
+    throw std::invalid_argument(
+        "--summarize reads existing CSVs; it cannot be combined with "
+        "--compiler or --experiment");
   if (options.quick && options.experiment.empty())
     throw std::invalid_argument("--quick needs --experiment fig4");
 }

@@ -5,7 +5,8 @@
 namespace termes::bench_cli {
 
 ProgressDisplay::ProgressDisplay(bool enabled, std::size_t planned_runs)
-    : line_(enabled), planned_runs_(planned_runs),
+    : line_(enabled),
+      planned_runs_(planned_runs),
       bench_started_(std::chrono::steady_clock::now()) {}
 
 void ProgressDisplay::start_run(std::size_t run_number, const scaling::RunRequest& request,

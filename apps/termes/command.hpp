@@ -3,9 +3,9 @@
 // status, and add_NAME_command, which registers the CLI11 subcommand filling the struct.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
-#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -68,8 +68,7 @@ struct StructureInputOptions {
 void add_structure_input_options(CLI::App& app, StructureInputOptions& options);
 // Reads the structure file (or "-"), printing the reader's warnings (padded short rows) unless
 // `quiet`.
-Structure read_structure(const std::string& path, const StructureInputOptions& options,
-                         bool quiet);
+Structure read_structure(const std::string& path, const StructureInputOptions& options, bool quiet);
 
 // With a memory limit in megabytes (0: none), also caps the process's address space (twice the
 // limit plus 1 GiB, for code, stacks and allocator slack), so that one huge allocation fails

@@ -14,11 +14,11 @@
 #include "bfd/registry.hpp"
 #include "command.hpp"
 #include "front_end.hpp"
-#include "termes/model/input_error.hpp"
+#include "termes/construction/construction_quality.hpp"
 #include "termes/io/map_json.hpp"
 #include "termes/io/render.hpp"
-#include "termes/construction/construction_quality.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
 #include "termes/model/validator.hpp"
 
 namespace termes::cli {
@@ -92,16 +92,16 @@ std::string compiler_list() {
 // The compiler's options from --set and the option flags; the values are checked by
 // run_compiler. Throws std::invalid_argument for an option flag the compiler does not declare.
 std::map<std::string, std::string, std::less<>> compiler_options(const Compiler& compiler,
-                                                                  const CompileCommand& command) {
+                                                                 const CompileCommand& command) {
   auto options = front_end::parse_parameters(command.parameters);
   for (const OptionFlag& flag : option_flags) {
     const auto given = command.flagged_options.find(flag.option);
     if (given == command.flagged_options.end()) continue;
     if (!find_option(compiler, flag.option)) {
       const std::string declaring = declaring_compilers(flag.option, nullptr);
-      throw std::invalid_argument(fmt::format(
-          "{}: {} has no {} (only {} {})", flag.flag, compiler.name(), flag.lacking, declaring,
-          declaring.find(" and ") == std::string::npos ? "has" : "have"));
+      throw std::invalid_argument(
+          fmt::format("{}: {} has no {} (only {} {})", flag.flag, compiler.name(), flag.lacking,
+                      declaring, declaring.find(" and ") == std::string::npos ? "has" : "have"));
     }
     options[flag.option] = given->second;
   }
@@ -131,8 +131,7 @@ ExitStatus run_compile(const CompileCommand& command) {
   compile.time_limit_seconds = command.time_limit;
   compile.memory_limit_kb = command.memory_limit_mb * 1024;
   limit_address_space(command.memory_limit_mb);
-  if (!command.quiet && stderr_is_terminal() && command.time_limit == 0 &&
-      compiler.is_complete())
+  if (!command.quiet && stderr_is_terminal() && command.time_limit == 0 && compiler.is_complete())
     std::cerr << fmt::format(
         "{}: no time limit; on hard structures this can take a long time (--time-limit "
         "SECONDS bounds it, Ctrl-C stops it)\n",
@@ -148,9 +147,8 @@ ExitStatus run_compile(const CompileCommand& command) {
   } catch (const std::bad_alloc&) {
     if (command.memory_limit_mb == 0) throw;
     result.status = CompileStatus::undecided;
-    result.reason = fmt::format(
-        "memory limit of {} MB reached (an allocation was refused)",
-        command.memory_limit_mb);
+    result.reason = fmt::format("memory limit of {} MB reached (an allocation was refused)",
+                                command.memory_limit_mb);
   }
   progress.clear();
 
@@ -159,8 +157,8 @@ ExitStatus run_compile(const CompileCommand& command) {
   render.highlight_meaning = highlight_meaning(result);
   if (result.map) render.map = &*result.map;
   if (result.map && command.format == "json") {
-    write_output(command.output, format_map_json(structure, *result.map,
-                                                  statistics_json(compiler, result)));
+    write_output(command.output,
+                 format_map_json(structure, *result.map, statistics_json(compiler, result)));
   } else if (command.format == "ascii") {
     write_output(command.output, render_ascii(structure, render));
   } else if (command.format == "svg") {
@@ -168,30 +166,30 @@ ExitStatus run_compile(const CompileCommand& command) {
   }
   if (!command.quiet) {
     std::string summary = fmt::format(
-        "{}: {} ({} locations) in {:.3f} s, {} nodes", compiler.name(),
-        to_string(result.status), structure.location_count(),
-        result.statistics.seconds, result.statistics.nodes);
+        "{}: {} ({} locations) in {:.3f} s, {} nodes", compiler.name(), to_string(result.status),
+        structure.location_count(), result.statistics.seconds, result.statistics.nodes);
     // run_compiler has validated the map: an invalid one would have been an internal error.
     if (result.map) summary += "; validation: " + ValidationReport{}.summary();
     std::cerr << summary << '\n';
     if (!result.reason.empty()) std::cerr << result.reason << '\n';
     // How fast robots would build along this map (docs/simulation.md).
     if (result.map)
-      std::cerr << describe(assess_construction(structure, *result.map), structure)
-                << '\n';
+      std::cerr << describe(assess_construction(structure, *result.map), structure) << '\n';
   }
   if (command.statistics) {
     std::cerr << fmt::format("seconds: {}\nvalidation_seconds: {}\npeak_rss_kb: {}\n",
-                             result.statistics.seconds,
-                             result.statistics.validation_seconds,
+                             result.statistics.seconds, result.statistics.validation_seconds,
                              result.statistics.peak_rss_kb);
     for (const auto& [key, value] : result.statistics.extra)
       std::cerr << key << ": " << value << '\n';
   }
   switch (result.status) {
-    case CompileStatus::map: return ExitStatus::ok;
-    case CompileStatus::unbuildable: return ExitStatus::unbuildable;
-    case CompileStatus::undecided: return ExitStatus::undecided;
+    case CompileStatus::map:
+      return ExitStatus::ok;
+    case CompileStatus::unbuildable:
+      return ExitStatus::unbuildable;
+    case CompileStatus::undecided:
+      return ExitStatus::undecided;
   }
   return ExitStatus::internal_error;
 }

@@ -27,15 +27,13 @@ struct GenerateCommand {
 
 ExitStatus run_generate(const GenerateCommand& command) {
   const Family family = *family_from_string(command.family);
-  const GeneratedStructure generated =
-      generate(family, {command.size, command.seed, command.max_height,
-                        command.holes, command.exits});
+  const GeneratedStructure generated = generate(
+      family, {command.size, command.seed, command.max_height, command.holes, command.exits});
   std::string text = "# " + std::string(to_string(family)) + " size " +
-                     std::to_string(command.size) + " seed " +
-                     std::to_string(command.seed);
+                     std::to_string(command.size) + " seed " + std::to_string(command.seed);
   if (family == Family::terrain)
-    text += fmt::format(" max-height {} holes {} exits {}", command.max_height,
-                        command.holes, command.exits);
+    text += fmt::format(" max-height {} holes {} exits {}", command.max_height, command.holes,
+                        command.exits);
   text += "\n";
   if (!generated.unbuildable_reason.empty())
     text += "# unbuildable: " + generated.unbuildable_reason + "\n";
@@ -48,18 +46,17 @@ ExitStatus run_generate(const GenerateCommand& command) {
           (family == Family::terrain
                ? " comes without a map (compile it to find one, if one exists)"
                : " is unbuildable and has no map"));
-    write_output(command.witness_output,
-                 format_map_json(generated.structure, *generated.witness,
-                                 {{"generator", command.family}}));
+    write_output(command.witness_output, format_map_json(generated.structure, *generated.witness,
+                                                         {{"generator", command.family}}));
   }
   return ExitStatus::ok;
 }
 
 Command add_generate_command(CLI::App& parent) {
   auto options = std::make_shared<GenerateCommand>();
-  CLI::App* app = parent.add_subcommand(
-      "generate",
-      "Write a structure of one of the families of the paper's Fig. 4, or terrain with holes and cliffs");
+  CLI::App* app = parent.add_subcommand("generate",
+                                        "Write a structure of one of the families of the paper's "
+                                        "Fig. 4, or terrain with holes and cliffs");
   std::vector<std::string> names;
   for (const Family f : all_families) names.emplace_back(to_string(f));
   app->add_option("FAMILY", options->family, "family")->required()->check(CLI::IsMember(names));

@@ -12,10 +12,10 @@
 #include "command.hpp"
 #include "input_deadline.hpp"
 #include "structure_and_map_input.hpp"
-#include "termes/model/input_error.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
 #include "termes/construction/probability_heatmap.hpp"
+#include "termes/model/input_error.hpp"
 #include "termes/model/validator.hpp"
 
 namespace termes::cli {
@@ -45,37 +45,31 @@ double smallest(const std::vector<double>& values) {
 ExitStatus run_optimize(const OptimizeCommand& command) {
   const auto started = std::chrono::steady_clock::now();
   const auto seconds_since = [](std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since)
-        .count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
   };
-  for (const std::string* path :
-       {&command.output, &command.heatmap_before, &command.heatmap_after})
+  for (const std::string* path : {&command.output, &command.heatmap_before, &command.heatmap_after})
     check_output_path(*path);
-  InputDeadline input_deadline(started, command.time_limit,
-                               "reading and checking the input", command.quiet);
-  const StructureAndMap input =
-      read_structure_and_map(command.structure_path, command.map_path);
+  InputDeadline input_deadline(started, command.time_limit, "reading and checking the input",
+                               command.quiet);
+  const StructureAndMap input = read_structure_and_map(command.structure_path, command.map_path);
   // Writing the map with its probabilities takes about as long as reading it did
   // (2.8 s against 3.3 s at 4 x 10^6 locations): the time kept back for the output.
   const double reading_seconds = seconds_since(started);
   const Structure& structure = input.structure;
   const MapFile& map_file = input.map_file;
-  if (const ValidationReport report = validate_map(structure, map_file.map);
-      !report.valid())
+  if (const ValidationReport report = validate_map(structure, map_file.map); !report.valid())
     throw InputError(command.map_path, 0, 0,
                      fmt::format("not a valid map ({}); `termes validate` lists why: {}",
                                  report.summary(), report.lines(1).front()));
 
   const TransitionGraph graph(structure, map_file.map);
   const VisitingObjective objective(
-      graph, command.height_aware ? remaining_brick_demand(graph, structure)
-                                   : unit_demand(graph));
+      graph, command.height_aware ? remaining_brick_demand(graph, structure) : unit_demand(graph));
   OptimizationOptions optimization;
   optimization.min_probability = command.min_probability;
   input_deadline.disarm();  // the optimiser looks at the rest of the limit itself
   if (command.time_limit > 0) {
-    const int heatmaps =
-        !command.heatmap_before.empty() + !command.heatmap_after.empty();
+    const int heatmaps = !command.heatmap_before.empty() + !command.heatmap_after.empty();
     const double writing_seconds = reading_seconds * (1 + heatmaps);
     const double left = command.time_limit - seconds_since(started) - writing_seconds;
     if (left <= 0) {
@@ -92,8 +86,7 @@ ExitStatus run_optimize(const OptimizeCommand& command) {
   if (command.max_iterations > 0) optimization.max_iterations = command.max_iterations;
   optimization.method =
       command.method == "slsqp" ||
-              (command.method == "auto" &&
-               free_variable_count(graph) <= slsqp_variable_limit)
+              (command.method == "auto" && free_variable_count(graph) <= slsqp_variable_limit)
           ? OptimizationMethod::slsqp
           : OptimizationMethod::projected_gradient;
   auto progress = front_end::ProgressLine::on_terminal(command.quiet);
@@ -115,8 +108,7 @@ ExitStatus run_optimize(const OptimizeCommand& command) {
   const nlohmann::json extra = {
       {"optimizer",
        {{"method", to_string(optimization.method)},
-        {"objective", command.height_aware ? "equalise-visits-per-brick"
-                                            : "equalise-visits"},
+        {"objective", command.height_aware ? "equalise-visits-per-brick" : "equalise-visits"},
         {"min_probability", command.min_probability},
         {"uniform_objective", result.initial_objective},
         {"objective_value", result.objective},
@@ -131,36 +123,35 @@ ExitStatus run_optimize(const OptimizeCommand& command) {
   heatmap.lowest = std::min({smallest(before), smallest(after), 0.1});
   if (heatmap.lowest <= 0) heatmap.lowest = 1e-6;
   if (!command.heatmap_before.empty()) {
-    heatmap.title = fmt::format("P_i, uniform probabilities (objective {:.3g})",
-                                result.initial_objective);
-    write_output(command.heatmap_before,
-                 render_heatmap_svg(structure,
-                                    visiting_probabilities_by_cell(graph, before),
-                                    heatmap));
+    heatmap.title =
+        fmt::format("P_i, uniform probabilities (objective {:.3g})", result.initial_objective);
+    write_output(
+        command.heatmap_before,
+        render_heatmap_svg(structure, visiting_probabilities_by_cell(graph, before), heatmap));
   }
   if (!command.heatmap_after.empty()) {
     heatmap.title = fmt::format("P_i, optimised by {} (objective {:.3g})",
                                 to_string(optimization.method), result.objective);
-    write_output(command.heatmap_after,
-                 render_heatmap_svg(structure,
-                                    visiting_probabilities_by_cell(graph, after),
-                                    heatmap));
+    write_output(
+        command.heatmap_after,
+        render_heatmap_svg(structure, visiting_probabilities_by_cell(graph, after), heatmap));
   }
   if (!command.quiet)
     std::cerr << fmt::format(
         "optimize ({}): objective {:.4g} -> {:.4g}, smallest P_i {:.3g} -> {:.3g}; "
         "{} iterations, {} evaluations in {:.3f} s ({})\n",
         to_string(optimization.method), result.initial_objective, result.objective,
-        smallest(before), smallest(after), result.iterations, result.evaluations,
-        result.seconds, result.stop_reason);
+        smallest(before), smallest(after), result.iterations, result.evaluations, result.seconds,
+        result.stop_reason);
   return ExitStatus::ok;
 }
 
 Command add_optimize_command(CLI::App& parent) {
   auto options = std::make_shared<OptimizeCommand>();
   CLI::App* app = parent.add_subcommand(
-      "optimize", "Choose transition probabilities that equalise how often robots visit the "
-                  "locations at the same distance to the exits (Sec. 8)");
+      "optimize",
+      "Choose transition probabilities that equalise how often robots visit the "
+      "locations at the same distance to the exits (Sec. 8)");
   app->footer(fmt::format(
       "Methods: slsqp (NLopt SLSQP, dense: a few hundred free variables), gradient (projected "
       "gradient, scales to 10^5 edges and more), auto (slsqp up to {} free variables).\n"

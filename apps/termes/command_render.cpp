@@ -2,9 +2,9 @@
 //                [--format ascii|svg|iso] [--output FILE]`; an --output ending in .png is
 // converted from the SVG by rsvg-convert (docs/visual.md).
 #include <algorithm>
-#include <chrono>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -20,13 +20,13 @@
 #include "command.hpp"
 #include "front_end.hpp"
 #include "termes/construction/construction_quality.hpp"
-#include "termes/model/input_error.hpp"
 #include "termes/io/map_json.hpp"
 #include "termes/io/render.hpp"
 #include "termes/io/render_iso.hpp"
-#include "termes/repair/repair.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
 #include "termes/model/validator.hpp"
+#include "termes/repair/repair.hpp"
 
 namespace termes::cli {
 
@@ -79,7 +79,8 @@ void write_png(const std::string& path, const std::string& svg) {
   while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw InputError(path, 0, 0, "rsvg-convert could not convert the SVG to PNG (its message is above)");
+    throw InputError(path, 0, 0,
+                     "rsvg-convert could not convert the SVG to PNG (its message is above)");
 }
 }  // namespace
 
@@ -107,10 +108,11 @@ ExitStatus run_render(const RenderCommand& command) {
   if (!command.changes_from.empty()) {
     const Structure original = read_structure(command.changes_from, command.input, command.quiet);
     if (original.rows() != structure.rows() || original.cols() != structure.cols())
-      throw InputError(command.changes_from, 1, 1, fmt::format(
-          "has {} x {} cells, but {} has {} x {}: --changes-from needs the same grid",
-          original.rows(), original.cols(), command.structure_path, structure.rows(),
-          structure.cols()));
+      throw InputError(
+          command.changes_from, 1, 1,
+          fmt::format("has {} x {} cells, but {} has {} x {}: --changes-from needs the same grid",
+                      original.rows(), original.cols(), command.structure_path, structure.rows(),
+                      structure.cols()));
     const std::vector<HeightChange> changes = height_changes(original, structure);
     constexpr std::size_t listed = 10;
     render.title = fmt::format("{} change{} from {}", changes.size(),
@@ -124,21 +126,18 @@ ExitStatus run_render(const RenderCommand& command) {
     render.highlight_meaning = "locations changed from " + command.changes_from;
   }
   if (command.format == "svg")
-    warn_if_large_svg(structure, render.map || !command.compiler.empty(),
-                      command.quiet);
+    warn_if_large_svg(structure, render.map || !command.compiler.empty(), command.quiet);
   std::optional<CompileResult> compiled;
   if (!command.compiler.empty()) {
     CompileOptions compile;
     if (command.time_limit > 0)
       compile.time_limit_seconds = std::max(
-          1e-3, command.time_limit - reading_seconds -
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                  started)
-                        .count());
+          1e-3,
+          command.time_limit - reading_seconds -
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     compile.memory_limit_kb = command.memory_limit_mb * 1024;
     limit_address_space(command.memory_limit_mb);
-    compiled = run_compiler(*builtin_compilers().find(command.compiler), structure,
-                            compile);
+    compiled = run_compiler(*builtin_compilers().find(command.compiler), structure, compile);
     if (compiled->map) render.map = &*compiled->map;
     render.highlighted = compiled->highlighted;
     render.highlight_meaning = highlight_meaning(*compiled);
@@ -147,15 +146,14 @@ ExitStatus run_render(const RenderCommand& command) {
       if (!compiled->reason.empty()) std::cerr << compiled->reason << '\n';
     }
   }
-  if (command.format == "iso" && render.map && !iso_layout(structure).arrows &&
-      !command.quiet)
+  if (command.format == "iso" && render.map && !iso_layout(structure).arrows && !command.quiet)
     std::cerr << fmt::format(
         "note: the map's arrows are left out of the isometric picture: the top faces "
         "are only {} pixels wide at {} x {}; --format svg draws them\n",
         iso_layout(structure).tile_width, structure.rows(), structure.cols());
   const std::string picture = command.format == "svg"   ? render_svg(structure, render)
                               : command.format == "iso" ? render_iso_svg(structure, render)
-                                                         : render_ascii(structure, render);
+                                                        : render_ascii(structure, render);
   if (png)
     write_png(command.output, picture);
   else
@@ -168,8 +166,7 @@ ExitStatus run_render(const RenderCommand& command) {
       std::cerr << "validation: " << report.summary() << '\n';
       for (const std::string& line : report.lines(5)) std::cerr << "  " << line << '\n';
       if (report.valid())
-        std::cerr << describe(assess_construction(structure, *render.map), structure)
-                  << '\n';
+        std::cerr << describe(assess_construction(structure, *render.map), structure) << '\n';
     }
     if (!report.valid()) return ExitStatus::negative_answer;
   }
@@ -197,9 +194,10 @@ Command add_render_command(CLI::App& parent) {
                   "differ from this structure of the same grid, e.g. the input of `termes "
                   "repair`, and list them in the title")
       ->excludes(app->get_option("--compiler"));
-  app->add_option("--format", options->format,
-                  "ascii, svg (flat, heights as shades) or iso (isometric 3-D SVG: bricks stacked per "
-                  "location, or a height-coloured surface beyond 40 x 40)")
+  app->add_option(
+         "--format", options->format,
+         "ascii, svg (flat, heights as shades) or iso (isometric 3-D SVG: bricks stacked per "
+         "location, or a height-coloured surface beyond 40 x 40)")
       ->check(CLI::IsMember({"ascii", "svg", "iso"}))
       ->capture_default_str();
   app->add_option("--output", options->output,

@@ -16,10 +16,10 @@
 #include "command.hpp"
 #include "front_end.hpp"
 #include "input_deadline.hpp"
-#include "termes/model/input_error.hpp"
 #include "termes/io/map_json.hpp"
-#include "termes/repair/repair.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/repair/repair.hpp"
 
 namespace termes::cli {
 
@@ -46,9 +46,10 @@ std::vector<Index> parse_kept_locations(const std::string& text, const Structure
   std::vector<Index> kept;
   std::size_t at = 0;
   const auto fail = [&](const std::string& what) {
-    throw std::invalid_argument(fmt::format(
-        "--keep '{}': {} at character {}; expected locations as ROW,COL or (ROW,COL), "
-        "separated by blanks or ';'", text, what, at + 1));
+    throw std::invalid_argument(
+        fmt::format("--keep '{}': {} at character {}; expected locations as ROW,COL or (ROW,COL), "
+                    "separated by blanks or ';'",
+                    text, what, at + 1));
   };
   const auto skip = [&](auto&& is_separator) {
     while (at < text.size() && is_separator(text[at])) ++at;
@@ -62,7 +63,8 @@ std::vector<Index> parse_kept_locations(const std::string& text, const Structure
            value <= std::numeric_limits<std::uint32_t>::max())
       value = 10 * value + static_cast<std::uint64_t>(text[at++] - '0');
     if (at == first) fail(fmt::format("expected the {} number", which));
-    if (value > std::numeric_limits<std::uint32_t>::max()) fail(fmt::format("the {} is too large", which));
+    if (value > std::numeric_limits<std::uint32_t>::max())
+      fail(fmt::format("the {} is too large", which));
     skip(blank);
     return value;
   };
@@ -80,10 +82,11 @@ std::vector<Index> parse_kept_locations(const std::string& text, const Structure
       ++at;
     }
     if (!structure.in_grid(static_cast<std::int64_t>(row), static_cast<std::int64_t>(col)))
-      throw std::invalid_argument(fmt::format(
-          "--keep: ({},{}) is outside the grid of {} rows and {} columns", row, col,
-          structure.rows(), structure.cols()));
-    const Index v = structure.index(static_cast<std::uint32_t>(row), static_cast<std::uint32_t>(col));
+      throw std::invalid_argument(
+          fmt::format("--keep: ({},{}) is outside the grid of {} rows and {} columns", row, col,
+                      structure.rows(), structure.cols()));
+    const Index v =
+        structure.index(static_cast<std::uint32_t>(row), static_cast<std::uint32_t>(col));
     if (!structure.is_location(v))
       throw std::invalid_argument(fmt::format(
           "--keep: ({},{}) is not a location (the structure has no brick there)", row, col));
@@ -121,10 +124,9 @@ ExitStatus run_repair(const RepairCommand& command) {
     for (const Index v : parse_kept_locations(text, structure)) repair.keep.push_back(v);
   if (command.time_limit > 0)
     repair.limits.time_limit_seconds = std::max(
-        1e-3, command.time_limit -
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                started)
-                      .count());
+        1e-3,
+        command.time_limit -
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   auto progress = front_end::ProgressLine::on_terminal(command.quiet);
   if (progress.enabled())
     repair.limits.progress = [&](const CompileProgress& p) { show(progress, "repair", p); };
@@ -136,25 +138,23 @@ ExitStatus run_repair(const RepairCommand& command) {
   if (result.status == RepairStatus::repaired) {
     write_output(command.output, format_structure(*result.structure));
     if (!command.map_path.empty())
-      write_output(command.map_path,
-                   format_map_json(*result.structure, *result.map,
-                                   {{"repaired_from", command.structure_path},
-                                    {"changes", result.changes.size()}}));
+      write_output(command.map_path, format_map_json(*result.structure, *result.map,
+                                                     {{"repaired_from", command.structure_path},
+                                                      {"changes", result.changes.size()}}));
   }
   if (!command.quiet) {
     std::string summary;
     if (result.status == RepairStatus::repaired)
       summary = result.changes.empty()
                     ? "repair: buildable as it is, nothing changed"
-                    : fmt::format("repair: {} change{} (proved the fewest)",
-                                  result.changes.size(),
+                    : fmt::format("repair: {} change{} (proved the fewest)", result.changes.size(),
                                   result.changes.size() == 1 ? "" : "s");
     else if (result.status == RepairStatus::none_within_limit)
       summary = "repair: no repair within the limit";
     else
       summary = "repair: undecided";
-    std::cerr << fmt::format("{} ({} locations) in {:.3f} s\n", summary,
-                             structure.location_count(), result.statistics.seconds);
+    std::cerr << fmt::format("{} ({} locations) in {:.3f} s\n", summary, structure.location_count(),
+                             result.statistics.seconds);
     for (const HeightChange& change : result.changes)
       std::cerr << describe(structure, change) << '\n';
     if (!result.reason.empty()) std::cerr << result.reason << '\n';
@@ -163,9 +163,12 @@ ExitStatus run_repair(const RepairCommand& command) {
     for (const auto& [key, value] : result.statistics.extra)
       std::cerr << key << ": " << value << '\n';
   switch (result.status) {
-    case RepairStatus::repaired: return ExitStatus::ok;
-    case RepairStatus::none_within_limit: return ExitStatus::unbuildable;
-    case RepairStatus::undecided: return ExitStatus::undecided;
+    case RepairStatus::repaired:
+      return ExitStatus::ok;
+    case RepairStatus::none_within_limit:
+      return ExitStatus::unbuildable;
+    case RepairStatus::undecided:
+      return ExitStatus::undecided;
   }
   return ExitStatus::internal_error;
 }
@@ -185,10 +188,12 @@ Command add_repair_command(CLI::App& parent) {
       "candidate heights); 11 undecided (the time limit was reached); 2 bad input.");
   app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for standard input)")
       ->required();
-  CLI::Option* max_changes = app->add_option("--max-changes", options->max_changes,
-                  "give up (exit 10, with a proof) when more than K changed locations are needed; "
-                  "default: no bound")
-      ->check(front_end::whole_number(0, 1u << 30));
+  CLI::Option* max_changes =
+      app->add_option(
+             "--max-changes", options->max_changes,
+             "give up (exit 10, with a proof) when more than K changed locations are needed; "
+             "default: no bound")
+          ->check(front_end::whole_number(0, 1u << 30));
   app->add_option("--changes", options->changes,
                   "raise (only add bricks), lower (only remove bricks, never below one) or any")
       ->check(CLI::IsMember({"raise", "lower", "any"}))
@@ -215,9 +220,9 @@ Command add_repair_command(CLI::App& parent) {
                 "also print the repair's counters on standard error, one 'name: value' per line");
   add_structure_input_options(*app, options->input);
   return {app, [options, max_changes] {
-    options->bounded = max_changes->count() > 0;
-    return run_repair(*options);
-  }};
+            options->bounded = max_changes->count() > 0;
+            return run_repair(*options);
+          }};
 }
 
 }  // namespace termes::cli

@@ -8,8 +8,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -63,8 +63,7 @@ void check_map_probabilities(const SimulateCommand& options, const std::string& 
     if (options.quiet) return;
     for (const std::string& line : report.lines())
       std::cerr << fmt::format("warning: {}: {}\n", map_path, line);
-    std::cerr << fmt::format("warning: {}: {}; simulating anyway\n", map_path,
-                             report.summary());
+    std::cerr << fmt::format("warning: {}: {}; simulating anyway\n", map_path, report.summary());
     return;
   }
   throw InputError(map_path, 0, 0,
@@ -102,8 +101,9 @@ ReplayRun simulate_comparison(const SimulateCommand& options, const Structure& s
   simulation.progress = nullptr;
   if (options.time_limit > 0)
     simulation.time_limit_seconds = std::max(
-        1e-9, options.time_limit -
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+        1e-9,
+        options.time_limit -
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   ReplayRecorder recorder(structure);
   simulation.on_action = recorder.callback();
   const SimulationResult result = simulate_construction(structure, map, simulation);
@@ -120,10 +120,9 @@ ReplayRun simulate_comparison(const SimulateCommand& options, const Structure& s
 
 ExitStatus run_simulate(const SimulateCommand& command) {
   const auto started = std::chrono::steady_clock::now();
-  InputDeadline input_deadline(started, command.time_limit,
-                               "reading and checking the input", command.quiet);
-  const StructureAndMap input =
-      read_structure_and_map(command.structure_path, command.map_path);
+  InputDeadline input_deadline(started, command.time_limit, "reading and checking the input",
+                               command.quiet);
+  const StructureAndMap input = read_structure_and_map(command.structure_path, command.map_path);
   const Structure& structure = input.structure;
   const MapFile& map_file = input.map_file;
   check_output_path(command.replay_path);
@@ -163,8 +162,7 @@ ExitStatus run_simulate(const SimulateCommand& command) {
     simulation.seed = command.seed + run - 1;
     if (command.time_limit > 0) {
       const double used =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
-              .count();
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (used >= command.time_limit) {
         timed_out = true;
         break;
@@ -174,15 +172,13 @@ ExitStatus run_simulate(const SimulateCommand& command) {
     ReplayRecorder recorder(structure);
     const bool recorded = run == 1 && !command.replay_path.empty();
     simulation.on_action = recorded ? recorder.callback() : nullptr;
-    const SimulationResult result =
-        simulate_construction(structure, map_file.map, simulation);
+    const SimulationResult result = simulate_construction(structure, map_file.map, simulation);
     if (recorded)
-      replay_runs.push_back({replay_label(command, command.map_path, map_file.map),
-                             result, recorder.events(result.steps)});
+      replay_runs.push_back({replay_label(command, command.map_path, map_file.map), result,
+                             recorder.events(result.steps)});
     progress.clear();
-    std::cout << fmt::format("{},{},{},{},{},{}\n", run, simulation.seed,
-                             to_string(result.outcome), result.steps, result.trips,
-                             result.wasted_trips)
+    std::cout << fmt::format("{},{},{},{},{},{}\n", run, simulation.seed, to_string(result.outcome),
+                             result.steps, result.trips, result.wasted_trips)
               << std::flush;
     timed_out |= result.outcome == SimulationOutcome::time_limit;
     if (result.outcome == SimulationOutcome::completed)
@@ -192,24 +188,23 @@ ExitStatus run_simulate(const SimulateCommand& command) {
   }
   bool comparison_incomplete = false;
   if (compared && !replay_runs.empty()) {
-    ReplayRun comparison = simulate_comparison(command, structure, compared->map,
-                                               simulation, started);
+    ReplayRun comparison =
+        simulate_comparison(command, structure, compared->map, simulation, started);
     comparison_incomplete = comparison.result.outcome != SimulationOutcome::completed;
     timed_out |= comparison.result.outcome == SimulationOutcome::time_limit;
     replay_runs.push_back(std::move(comparison));
   }
   if (!replay_runs.empty()) {
-    const std::string page = replay_html(
-        structure, replay_runs,
-        fmt::format("{}: {} robots, seed {}",
-                    std::filesystem::path(command.structure_path).filename().string(),
-                    command.robots, command.seed));
+    const std::string page =
+        replay_html(structure, replay_runs,
+                    fmt::format("{}: {} robots, seed {}",
+                                std::filesystem::path(command.structure_path).filename().string(),
+                                command.robots, command.seed));
     write_output(command.replay_path, page);
     if (!command.quiet)
-      std::cerr << fmt::format("replay: {} ({:.0f} KB, {} run{}, {} steps)\n",
-                               command.replay_path, page.size() / 1024.0,
-                               replay_runs.size(), replay_runs.size() > 1 ? "s" : "",
-                               replay_runs.front().result.steps);
+      std::cerr << fmt::format("replay: {} ({:.0f} KB, {} run{}, {} steps)\n", command.replay_path,
+                               page.size() / 1024.0, replay_runs.size(),
+                               replay_runs.size() > 1 ? "s" : "", replay_runs.front().result.steps);
   }
   // The summary goes to standard error, so that standard output stays one CSV.
   if (completed_steps.empty()) {
@@ -223,8 +218,8 @@ ExitStatus run_simulate(const SimulateCommand& command) {
       "steps: mean {:.1f} min {} max {} ({} of {} runs completed, {} robots)\n",
       sum / static_cast<double>(completed_steps.size()),
       *std::min_element(completed_steps.begin(), completed_steps.end()),
-      *std::max_element(completed_steps.begin(), completed_steps.end()),
-      completed_steps.size(), command.runs, command.robots);
+      *std::max_element(completed_steps.begin(), completed_steps.end()), completed_steps.size(),
+      command.runs, command.robots);
   if (completed_steps.size() == command.runs && !comparison_incomplete) return ExitStatus::ok;
   // Not every run built the structure: a negative answer.
   return timed_out ? ExitStatus::undecided : ExitStatus::negative_answer;

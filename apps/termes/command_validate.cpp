@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "termes/io/map_json.hpp"
 #include "termes/construction/probability_check.hpp"
+#include "termes/io/map_json.hpp"
 #include "termes/io/structure_format.hpp"
 #include "termes/model/validator.hpp"
 
@@ -36,17 +36,14 @@ ExitStatus run_validate(const ValidateCommand& command) {
       check_probabilities(structure, map_file.map, probability_options);
   const bool warn_only = command.warn_probabilities;
   if (warn_only && !probabilities.ok() && !command.quiet) {
-    for (const std::string& line : probabilities.lines())
-      std::cerr << "warning: " << line << '\n';
+    for (const std::string& line : probabilities.lines()) std::cerr << "warning: " << line << '\n';
     std::cerr << "warning: " << probabilities.summary() << '\n';
   }
   if (report.valid() && (probabilities.ok() || warn_only)) {
     if (!command.quiet)
-      std::cout << fmt::format("valid map: {} locations{}\n",
-                               structure.location_count(),
-                               probabilities.has_probabilities && probabilities.ok()
-                                   ? ", probabilities sum to 1"
-                                   : "");
+      std::cout << fmt::format(
+          "valid map: {} locations{}\n", structure.location_count(),
+          probabilities.has_probabilities && probabilities.ok() ? ", probabilities sum to 1" : "");
     return ExitStatus::ok;
   }
   if (command.quiet) return ExitStatus::negative_answer;
@@ -75,10 +72,11 @@ Command add_validate_command(CLI::App& parent) {
   app->add_flag("--quiet", options->quiet,
                 "no output: only the exit status (0 valid, 1 invalid, 2 bad input)");
   add_structure_input_options(*app, options->input);
-  app->footer("A map's transition probabilities, if it has any, are checked too: every "
-              "traversable outgoing edge of a location has one above 0, they sum to 1, and "
-              "steep edges have none above 0.\nExit status: 0 valid; 1 invalid (one problem "
-              "per line on standard output, a summary on standard error); 2 bad input.");
+  app->footer(
+      "A map's transition probabilities, if it has any, are checked too: every "
+      "traversable outgoing edge of a location has one above 0, they sum to 1, and "
+      "steep edges have none above 0.\nExit status: 0 valid; 1 invalid (one problem "
+      "per line on standard output, a summary on standard error); 2 bad input.");
   return {app, [options] { return run_validate(*options); }};
 }
 

@@ -2,10 +2,10 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <system_error>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <system_error>
 #include <vector>
 
 #include <sys/resource.h>
@@ -15,8 +15,8 @@
 
 #include "command.hpp"
 #include "front_end.hpp"
-#include "termes/model/input_error.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
 
 namespace termes::cli {
 
@@ -51,9 +51,9 @@ void check_output_path(const std::string& path) {
     throw InputError(path, 0, 0, "is a directory; expected a file name to write");
   const fs::path folder = fs::path(path).parent_path();
   if (!folder.empty() && !fs::is_directory(folder, error))
-    throw InputError(path, 0, 0,
-                     fmt::format("cannot write here: the folder '{}' does not exist",
-                                 folder.string()));
+    throw InputError(
+        path, 0, 0,
+        fmt::format("cannot write here: the folder '{}' does not exist", folder.string()));
   if (access(folder.empty() ? "." : folder.c_str(), W_OK) != 0)
     throw InputError(path, 0, 0,
                      fmt::format("cannot write here: the folder '{}' is not writable",
@@ -98,10 +98,10 @@ int main(int argc, char** argv) {
   CLI::App app{"termes: compile, check and draw maps for TERMES robot structures", "termes"};
   termes::front_end::set_common_flags(app, "termes");
   app.require_subcommand(1);
-  const std::vector<Command> commands{
-      add_compile_command(app), add_validate_command(app), add_generate_command(app),
-      add_render_command(app), add_optimize_command(app), add_simulate_command(app),
-      add_repair_command(app)};
+  const std::vector<Command> commands{add_compile_command(app),  add_validate_command(app),
+                                      add_generate_command(app), add_render_command(app),
+                                      add_optimize_command(app), add_simulate_command(app),
+                                      add_repair_command(app)};
   if (const auto status = termes::front_end::parse(app, argc, argv))
     return termes::front_end::exit_code(*status);
   return termes::front_end::run<termes::InputError>("termes", [&] {

@@ -5,10 +5,10 @@
 #include <string>
 
 #include "command.hpp"
-#include "termes/model/input_error.hpp"
 #include "termes/io/map_json.hpp"
-#include "termes/model/structure.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::cli {
 

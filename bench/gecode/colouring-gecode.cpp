@@ -50,8 +50,8 @@ Graph read_dimacs(const char* path) {
       int u = 0, v = 0;
       fields >> u >> v;
       if (u < 1 || v < 1 || u > graph.vertices || v > graph.vertices) {
-        std::fprintf(stderr, "colouring-gecode: %s: edge '%s' outside 1..%d\n", path,
-                     line.c_str(), graph.vertices);
+        std::fprintf(stderr, "colouring-gecode: %s: edge '%s' outside 1..%d\n", path, line.c_str(),
+                     graph.vertices);
         std::exit(2);
       }
       graph.edges.emplace_back(u - 1, v - 1);
@@ -63,9 +63,8 @@ Graph read_dimacs(const char* path) {
 class Colouring : public Gecode::Space {
  public:
   Colouring(const Graph& graph, int colours) : colour_(*this, graph.vertices, 0, colours - 1) {
-    for (const auto& [u, v] : graph.edges) {
+    for (const auto& [u, v] : graph.edges)
       Gecode::rel(*this, colour_[u], Gecode::IRT_NQ, colour_[v]);
-    }
     Gecode::branch(*this, colour_, Gecode::INT_VAR_SIZE_MIN(), Gecode::INT_VAL_MIN());
   }
   Colouring(Colouring& other) : Gecode::Space(other) { colour_.update(*this, other.colour_); }

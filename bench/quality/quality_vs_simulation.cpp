@@ -15,15 +15,15 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "bfd/registry.hpp"
 #include "termes/construction/construction_quality.hpp"
-#include "termes/generators/generators.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
 #include "termes/construction/simulation.hpp"
+#include "termes/generators/generators.hpp"
 #include "termes/io/structure_format.hpp"
 
 using namespace termes;
@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
   CLI::App app("Construction-quality measures against the simulator");
   std::uint32_t runs = 3, robots = 5;
   std::string csv_path = "bench/results/quality/quality-vs-simulation.csv";
-  app.add_option("--runs", runs, "simulation runs per map and probabilities")->capture_default_str();
+  app.add_option("--runs", runs, "simulation runs per map and probabilities")
+      ->capture_default_str();
   app.add_option("--csv", csv_path, "where to write the rows")->capture_default_str();
   std::vector<std::string> structure_files;
   app.add_option("--structure", structure_files, "use these structure files instead");
@@ -190,7 +191,9 @@ int main(int argc, char** argv) {
   // The goal: with optimised probabilities, the default compiler's map (exact) against the best
   // map of any compiler or option, and against the lower bound.
   fmt::print("optimised probabilities, mean simulated steps per structure:\n");
-  fmt::print("| structure | exact (default) | exact-any | best (whose) | exact / best | any / best | lower bound | exact / bound |\n|---|---|---|---|---|---|---|---|\n");
+  fmt::print(
+      "| structure | exact (default) | exact-any | best (whose) | exact / best | any / best | "
+      "lower bound | exact / bound |\n|---|---|---|---|---|---|---|---|\n");
   std::vector<double> ratios;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (i > 0 && rows[i].structure == rows[i - 1].structure) continue;
@@ -207,9 +210,8 @@ int main(int argc, char** argv) {
     // "-": exact-any found no map within the bench's 10 s, or its construction did not finish.
     fmt::print("| {} | {:.0f} | {} | {:.0f} ({}) | {:.2f} | {} | {:.0f} | {:.1f} |\n",
                rows[i].structure, exact->mean_steps,
-               any ? fmt::format("{:.0f}", any->mean_steps) : "-", best->mean_steps,
-               best->compiler, ratios.back(),
-               any ? fmt::format("{:.2f}", any->mean_steps / best->mean_steps) : "-",
+               any ? fmt::format("{:.0f}", any->mean_steps) : "-", best->mean_steps, best->compiler,
+               ratios.back(), any ? fmt::format("{:.2f}", any->mean_steps / best->mean_steps) : "-",
                exact->lower_bound, exact->mean_steps / exact->lower_bound);
   }
   std::sort(ratios.begin(), ratios.end());
@@ -228,12 +230,12 @@ int main(int argc, char** argv) {
   const auto simulated_trips = log_of([](const Row& r) { return r.mean_trips; });
   fmt::print("{} rows ({} structures); Pearson correlation of log10 values:\n", rows.size(),
              cases.size());
-  fmt::print("  estimated steps vs simulated steps: {:.3f}\n",
-             pearson(log_of([](const Row& r) { return r.quality.estimated_steps; }),
-                     simulated_steps));
-  fmt::print("  estimated trips vs simulated trips: {:.3f}\n",
-             pearson(log_of([](const Row& r) { return r.quality.estimated_trips; }),
-                     simulated_trips));
+  fmt::print(
+      "  estimated steps vs simulated steps: {:.3f}\n",
+      pearson(log_of([](const Row& r) { return r.quality.estimated_steps; }), simulated_steps));
+  fmt::print(
+      "  estimated trips vs simulated trips: {:.3f}\n",
+      pearson(log_of([](const Row& r) { return r.quality.estimated_trips; }), simulated_trips));
   fmt::print("  1 / smallest P_i vs simulated steps: {:.3f}\n",
              pearson(log_of([](const Row& r) { return 1 / r.quality.smallest_visiting; }),
                      simulated_steps));
@@ -248,8 +250,9 @@ int main(int argc, char** argv) {
       ++pairs;
       agree += (a < b) == (rows[i].quality.estimated_steps < rows[j].quality.estimated_steps);
     }
-  fmt::print("  same structure, simulated steps 10% or more apart: the estimate orders {} of {} "
-             "pairs as the simulator does\n",
-             agree, pairs);
+  fmt::print(
+      "  same structure, simulated steps 10% or more apart: the estimate orders {} of {} "
+      "pairs as the simulator does\n",
+      agree, pairs);
   return 0;
 }

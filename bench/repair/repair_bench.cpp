@@ -8,8 +8,8 @@
 #include <fstream>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "bfd/registry.hpp"
 #include "termes/generators/generators.hpp"
@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
       const std::string row = fmt::format(
           "{},{},{},{},{},{},{},{:.3f},{},{},{},{}", family_name, size,
           family == Family::terrain ? holes : 0.0, seed, s.location_count(), to_string(r.status),
-          r.status == RepairStatus::repaired ? std::to_string(r.changes.size()) : "",
-          seconds, conflicts, solve_calls, no_face_switches ? "off" : "on", search);
+          r.status == RepairStatus::repaired ? std::to_string(r.changes.size()) : "", seconds,
+          conflicts, solve_calls, no_face_switches ? "off" : "on", search);
       std::cout << row << std::endl;
       if (csv) csv << row << '\n' << std::flush;
     }

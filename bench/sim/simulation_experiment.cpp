@@ -13,16 +13,16 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "bfd/registry.hpp"
-#include "termes/generators/generators.hpp"
-#include "termes/io/map_json.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
 #include "termes/construction/probability_heatmap.hpp"
 #include "termes/construction/simulation.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
 #include "termes/io/structure_format.hpp"
 #include "termes/model/validator.hpp"
 

@@ -27,7 +27,8 @@ void BreadthFirstConnectivity::add_statistics(CompileStatistics& statistics) con
 
 std::unique_ptr<Compiler> make_bfd0_compiler() {
   return std::make_unique<BreadthFirstDisassemblyCompiler<BreadthFirstConnectivity>>(
-      "bfd0", "breadth-first disassembly (Sec. 6, Alg. 1), a breadth-first count at every test; "
+      "bfd0",
+      "breadth-first disassembly (Sec. 6, Alg. 1), a breadth-first count at every test; "
       "O(n^2), incomplete");
 }
 

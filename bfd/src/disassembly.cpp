@@ -126,8 +126,8 @@ std::string stuck_reason(const DisassemblyState& state, const DisassemblyOutcome
       "breadth-first disassembly (Sec. 6, Alg. 1) is stuck after removing {} of {} locations: "
       "{} locations left (highlighted). The frontier ran empty; {} locations were tried and not "
       "removed (reasons now, a location may have several: {}).\n{}\nfrontier, in index order:{}",
-      state.removed_count(), s.location_count(), state.remaining(),
-      outcome.blocked_frontier.size(), tally, incomplete_note, lines);
+      state.removed_count(), s.location_count(), state.remaining(), outcome.blocked_frontier.size(),
+      tally, incomplete_note, lines);
 }
 
 std::string disconnected_reason(const DisassemblyState& state, const DisassemblyOutcome& outcome) {

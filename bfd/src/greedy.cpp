@@ -13,9 +13,12 @@ namespace termes::bfd {
 
 const char* to_string(GreedyPolicy policy) {
   switch (policy) {
-    case GreedyPolicy::breadth_first: return "breadth-first (Alg. 1)";
-    case GreedyPolicy::patient_fifo: return "patient FIFO";
-    case GreedyPolicy::farthest_from_start: return "farthest from the start first";
+    case GreedyPolicy::breadth_first:
+      return "breadth-first (Alg. 1)";
+    case GreedyPolicy::patient_fifo:
+      return "patient FIFO";
+    case GreedyPolicy::farthest_from_start:
+      return "farthest from the start first";
   }
   return "?";
 }

@@ -9,7 +9,8 @@
 namespace termes::bfd {
 
 CornerSquares::CornerSquares(const DisassemblyState& state)
-    : state_(state), square_cols_(state.structure().cols() + 1),
+    : state_(state),
+      square_cols_(state.structure().cols() + 1),
       count_((static_cast<std::size_t>(state.structure().rows()) + 1) * square_cols_) {
   if (count_ >= std::numeric_limits<std::uint32_t>::max())
     throw std::length_error(fmt::format(
@@ -25,7 +26,8 @@ PlanarFaceConnectivity::PlanarFaceConnectivity(const DisassemblyState& state)
       faces_(rank_.data(), parent_.data()),
       faces_count_(parent_.size()) {
   for (Square q = 0; q < parent_.size(); ++q) parent_[q] = q;
-  for (Index v = 0; v < state.structure().cell_count(); ++v) vertices_ += state.is_unremoved_location(v);
+  for (Index v = 0; v < state.structure().cell_count(); ++v)
+    vertices_ += state.is_unremoved_location(v);
   squares_.join_initial_faces([this](Square a, Square b) { merge(a, b); }, [this] { ++edges_; });
 }
 

@@ -71,7 +71,7 @@ const CompilerRegistry& builtin_compilers() {
     CompilerRegistry r;
     // Each compiler module adds itself here, `exact` first.
     r.add(make_exact_compiler({greedy_phase(bfd::GreedyPolicy::breadth_first),
-                                greedy_phase(bfd::GreedyPolicy::farthest_from_start)}));
+                               greedy_phase(bfd::GreedyPolicy::farthest_from_start)}));
     r.add(make_sat_compiler());
     r.add(bfd::make_planar_bfd_compiler());
     r.add(bfd::make_spanning_tree_bfd_compiler());

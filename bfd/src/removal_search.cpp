@@ -19,7 +19,8 @@ namespace {
 // undo removals.
 class UndoableFaces {
  public:
-  explicit UndoableFaces(const DisassemblyState& state) : squares_(state), faces_(squares_.count()) {
+  explicit UndoableFaces(const DisassemblyState& state)
+      : squares_(state), faces_(squares_.count()) {
     squares_.join_initial_faces([this](Square a, Square b) { faces_.unite(a, b); }, [] {});
   }
 
@@ -44,7 +45,8 @@ class UndoableFaces {
  private:
   using Square = CornerSquares::Square;
   unsigned angle_faces(const RemovalNeighbourhood& v, std::array<Square, 4>& faces) const {
-    return squares_.angle_faces(v, [this](Square q) { return faces_.find(q); }, faces);
+    return squares_.angle_faces(
+        v, [this](Square q) { return faces_.find(q); }, faces);
   }
 
   CornerSquares squares_;
@@ -56,7 +58,8 @@ class UndoableFaces {
 // Kept up to date, and undone, removal by removal.
 class Frontier {
  public:
-  explicit Frontier(const Structure& s) : removed_steps_(s.cell_count(), 0), position_(s.cell_count(), absent) {}
+  explicit Frontier(const Structure& s)
+      : removed_steps_(s.cell_count(), 0), position_(s.cell_count(), absent) {}
 
   const std::vector<Index>& members() const { return members_; }
 
@@ -102,7 +105,9 @@ class Frontier {
 class FailedStates {
  public:
   FailedStates(const Structure& s, std::size_t budget_bytes)
-      : words_((s.cell_count() + 63) / 64), budget_(budget_bytes), current_(words_, 0),
+      : words_((s.cell_count() + 63) / 64),
+        budget_(budget_bytes),
+        current_(words_, 0),
         zobrist_(s.cell_count()) {
     Random random(0x5EEDFACEu);
     for (auto& [low, high] : zobrist_) low = random.next(), high = random.next();
@@ -149,8 +154,14 @@ class FailedStates {
 class RemovalSearch {
  public:
   RemovalSearch(const Structure& s, StopCondition& stop, const RemovalSearchOptions& options)
-      : s_(s), stop_(stop), options_(options), state_(s), faces_(state_), frontier_(s),
-        failed_(s, options.memo_bytes), distance_(distances_from_start(s)) {}
+      : s_(s),
+        stop_(stop),
+        options_(options),
+        state_(s),
+        faces_(state_),
+        frontier_(s),
+        failed_(s, options.memo_bytes),
+        distance_(distances_from_start(s)) {}
 
   RemovalSearchOutcome run() {
     for (const Index e : s_.exits()) remove(e);

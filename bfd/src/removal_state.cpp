@@ -5,8 +5,11 @@
 namespace termes::bfd {
 
 DisassemblyState::DisassemblyState(const Structure& structure)
-    : structure_(&structure), neighbours_(structure), cells_(structure.cell_count(), removed_bit),
-      map_(structure), remaining_(structure.location_count()) {
+    : structure_(&structure),
+      neighbours_(structure),
+      cells_(structure.cell_count(), removed_bit),
+      map_(structure),
+      remaining_(structure.location_count()) {
   for (Index i = 0; i < structure.cell_count(); ++i)
     if (structure.is_location(i)) cells_[i] = structure.is_exit(i) ? exit_bit : 0;
   order_.reserve(structure.location_count());
@@ -36,11 +39,16 @@ void DisassemblyState::restore_last() {
 
 const char* describe(Blocker b) {
   switch (b) {
-    case Blocker::start_goes_last: return "the start goes last";
-    case Blocker::exit_beside_removed: return "an exit must be removed before its neighbours";
-    case Blocker::no_traversable_step: return "no traversable step to the visited part";
-    case Blocker::between_two_unvisited: return "between two unvisited neighbours";
-    case Blocker::would_disconnect: return "would disconnect the unvisited part";
+    case Blocker::start_goes_last:
+      return "the start goes last";
+    case Blocker::exit_beside_removed:
+      return "an exit must be removed before its neighbours";
+    case Blocker::no_traversable_step:
+      return "no traversable step to the visited part";
+    case Blocker::between_two_unvisited:
+      return "between two unvisited neighbours";
+    case Blocker::would_disconnect:
+      return "would disconnect the unvisited part";
   }
   return "?";
 }
@@ -64,12 +72,11 @@ std::string describe_blockers(const DisassemblyState& state, Index v, BlockerSet
         removed += fmt::format("{}{} {}", removed.empty() ? "" : ", ", to_string(d), at(d));
     add(fmt::format("{} (already removed: {})", describe(Blocker::exit_beside_removed), removed));
   }
-  if (has(blockers, Blocker::no_traversable_step))
-    add(describe(Blocker::no_traversable_step));
+  if (has(blockers, Blocker::no_traversable_step)) add(describe(Blocker::no_traversable_step));
   if (has(blockers, Blocker::between_two_unvisited)) {
     std::string pairs;
     for (const auto& [a, b] : {std::pair{Direction::north, Direction::south},
-                              std::pair{Direction::west, Direction::east}})
+                               std::pair{Direction::west, Direction::east}})
       if (unremoved(a) && unremoved(b))
         pairs += fmt::format("{}{} {}, {} {}", pairs.empty() ? "" : "; ", to_string(a), at(a),
                              to_string(b), at(b));

@@ -84,7 +84,8 @@ void SpanningTreeConnectivity::add_statistics(CompileStatistics& statistics) con
 
 std::unique_ptr<Compiler> make_spanning_tree_bfd_compiler() {
   return std::make_unique<BreadthFirstDisassemblyCompiler<SpanningTreeConnectivity>>(
-      "bfd", "breadth-first disassembly (Sec. 6, Alg. 1) with a breadth-first spanning tree "
+      "bfd",
+      "breadth-first disassembly (Sec. 6, Alg. 1) with a breadth-first spanning tree "
       "(Boost.Graph): leaves need no check; incomplete");
 }
 

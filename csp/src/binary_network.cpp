@@ -14,35 +14,27 @@ std::uint32_t upper_of(const BinaryConstraint& c) { return std::max(c.x.index, c
 // FNV-1a over the words of a table (Fowler, Noll, Vo).
 std::uint64_t hash_words(const std::vector<std::uint64_t>& words) {
   std::uint64_t hash = 14695981039346656037ULL;
-  for (const std::uint64_t word : words) {
-    hash = (hash ^ word) * 1099511628211ULL;
-  }
+  for (const std::uint64_t word : words) hash = (hash ^ word) * 1099511628211ULL;
   return hash ^ words.size();
 }
 
 template <class Visitor>
 void for_each_bit(const DomainStore& domains, std::uint32_t var, Visitor&& visit) {
   const std::uint32_t first = domains.word_begin[var];
-  for (std::uint32_t slot = first; slot < domains.word_begin[var + 1]; ++slot) {
-    for (std::uint64_t word = domains.words[slot]; word != 0; word &= word - 1) {
+  for (std::uint32_t slot = first; slot < domains.word_begin[var + 1]; ++slot)
+    for (std::uint64_t word = domains.words[slot]; word != 0; word &= word - 1)
       visit((slot - first) * 64 + static_cast<std::uint32_t>(std::countr_zero(word)));
-    }
-  }
 }
 
 }  // namespace
 
 void apply_unary_constraints(const Model& model, DomainStore& domains) {
   for (const BinaryConstraint& constraint : model.binary_constraints()) {
-    if (constraint.x != constraint.y) {
-      continue;
-    }
+    if (constraint.x != constraint.y) continue;
     const std::uint32_t var = constraint.x.index;
     for_each_bit(domains, var, [&](std::uint32_t bit) {
       const Value v = domains.base[var] + static_cast<Value>(bit);
-      if (!constraint.allows(v, v)) {
-        domains.remove_bit(var, bit);
-      }
+      if (!constraint.allows(v, v)) domains.remove_bit(var, bit);
     });
   }
 }
@@ -69,19 +61,18 @@ BinaryNetwork::BinaryNetwork(const Model& model, const DomainStore& domains,
                              const BuildCheck& check)
     : model_(model) {
   const std::vector<BinaryConstraint>& constraints = model.binary_constraints();
-  for (std::uint32_t index = 0; index < constraints.size(); ++index) {
-    if (constraints[index].x != constraints[index].y) {
-      constraint_order_.push_back(index);
-    }
-  }
+  for (std::uint32_t index = 0; index < constraints.size(); ++index)
+    if (constraints[index].x != constraints[index].y) constraint_order_.push_back(index);
   check();
   // By (lower, upper) variable, stably: two counting sorts (least significant key first) rather
   // than a comparison sort, so that 10^6 variables take linear time.
   const std::uint32_t variable_count = domains.variable_count();
-  counting_sort(constraint_order_, variable_count,
-                [&](std::uint32_t c) { return upper_of(constraints[c]); }, check);
-  counting_sort(constraint_order_, variable_count,
-                [&](std::uint32_t c) { return lower_of(constraints[c]); }, check);
+  counting_sort(
+      constraint_order_, variable_count, [&](std::uint32_t c) { return upper_of(constraints[c]); },
+      check);
+  counting_sort(
+      constraint_order_, variable_count, [&](std::uint32_t c) { return lower_of(constraints[c]); },
+      check);
 
   // One merged constraint per pair; two arcs each, laid out by source (counting sort).
   arc_begin_.assign(variable_count + std::size_t{1}, 0);
@@ -91,9 +82,8 @@ BinaryNetwork::BinaryNetwork(const Model& model, const DomainStore& domains,
     std::uint32_t last = first + 1;
     while (last < constraint_order_.size() &&
            lower_of(constraints[constraint_order_[last]]) == lower_of(head) &&
-           upper_of(constraints[constraint_order_[last]]) == upper_of(head)) {
+           upper_of(constraints[constraint_order_[last]]) == upper_of(head))
       ++last;
-    }
     pairs_.push_back({lower_of(head), first, last});
     uppers.push_back(upper_of(head));
     ++arc_begin_[lower_of(head) + 1];
@@ -127,9 +117,8 @@ void BinaryNetwork::build_tables(const DomainStore& domains, const PairConstrain
   const std::uint32_t upper_words = domains.word_count(upper);
   const std::uint64_t needed = std::uint64_t{domains.spans[lower]} * upper_words +
                                std::uint64_t{domains.spans[upper]} * lower_words;
-  if (cells > max_table_cells || table_words_.size() + needed > max_table_words) {
+  if (cells > max_table_cells || table_words_.size() + needed > max_table_words)
     return;  // predicates are evaluated instead
-  }
   std::vector<std::uint64_t> forward(std::size_t{domains.spans[lower]} * upper_words, 0);
   std::vector<std::uint64_t> backward(std::size_t{domains.spans[upper]} * lower_words, 0);
   for_each_bit(domains, lower, [&](std::uint32_t a) {
@@ -152,9 +141,8 @@ std::uint32_t BinaryNetwork::intern_table(const std::vector<std::uint64_t>& tabl
   for (auto it = first; it != last; ++it) {
     const auto [offset, length] = it->second;
     if (length == table.size() &&
-        std::equal(table.begin(), table.end(), table_words_.begin() + offset)) {
+        std::equal(table.begin(), table.end(), table_words_.begin() + offset))
       return offset;
-    }
   }
   const auto offset = static_cast<std::uint32_t>(table_words_.size());
   table_words_.insert(table_words_.end(), table.begin(), table.end());
@@ -170,9 +158,7 @@ bool BinaryNetwork::pair_allows(const PairConstraint& pair, Value lower_value,
     const bool allowed = constraint.x.index == pair.lower
                              ? constraint.allows(lower_value, upper_value)
                              : constraint.allows(upper_value, lower_value);
-    if (!allowed) {
-      return false;
-    }
+    if (!allowed) return false;
   }
   return true;
 }

@@ -66,8 +66,8 @@ class BinaryNetwork {
 
  private:
   struct PairConstraint {
-    std::uint32_t lower;            // the variable of smaller index
-    std::uint32_t first, last;      // its constraints: constraint_order_[first, last)
+    std::uint32_t lower;        // the variable of smaller index
+    std::uint32_t first, last;  // its constraints: constraint_order_[first, last)
   };
 
   bool pair_allows(const PairConstraint& pair, Value lower_value, Value upper_value) const;
@@ -78,8 +78,8 @@ class BinaryNetwork {
   const Model& model_;
   std::vector<std::uint32_t> constraint_order_;  // binary constraints sorted by pair
   std::vector<PairConstraint> pairs_;
-  std::vector<Arc> arcs_;                        // sorted by source
-  std::vector<std::uint32_t> arc_begin_;         // size: variable count + 1
+  std::vector<Arc> arcs_;                 // sorted by source
+  std::vector<std::uint32_t> arc_begin_;  // size: variable count + 1
   std::vector<std::uint64_t> table_words_;
   // Content hash -> (offset, length) of the stored tables with that hash.
   std::unordered_multimap<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> interned_;

@@ -57,8 +57,8 @@ class ValueSelection {
   ValueOrder order_;
   std::unique_ptr<ValueOrdering> least_constraining_;
   ValueOrdering* ordering_ = nullptr;  // custom or least-constraining
-  std::vector<Value> scratch_;  // first(): the ordered values
-  std::vector<Value> sorted_;   // the check that a custom order permutes the domain
+  std::vector<Value> scratch_;         // first(): the ordered values
+  std::vector<Value> sorted_;          // the check that a custom order permutes the domain
 };
 
 /// The brancher of `options.branching` over `ordering` and the value order of `options`.

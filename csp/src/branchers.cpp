@@ -22,12 +22,10 @@ class LeastConstrainingValues final : public ValueOrdering {
     const BinaryNetwork& network = kernel_.network();
     const DomainStore& initial = kernel_.initial();
     cost_.assign(values.size(), 0);
-    for (std::uint32_t index = network.first_arc_from(x.index); index < network.end_arc_from(x.index);
-         ++index) {
+    for (std::uint32_t index = network.first_arc_from(x.index);
+         index < network.end_arc_from(x.index); ++index) {
       const Arc& arc = network.arc(index);
-      if (kernel_.size(arc.target) < 2) {
-        continue;
-      }
+      if (kernel_.size(arc.target) < 2) continue;
       const std::uint32_t target_begin = initial.word_begin[arc.target];
       const std::uint32_t target_words = initial.word_count(arc.target);
       for (std::size_t i = 0; i < values.size(); ++i) {
@@ -35,24 +33,21 @@ class LeastConstrainingValues final : public ValueOrdering {
         if (arc.table != BinaryNetwork::no_table) {
           const std::uint64_t* row =
               network.support_row(arc, initial.bit_of(x.index, values[i]), target_words);
-          for (std::uint32_t w = 0; w < target_words; ++w) {
+          for (std::uint32_t w = 0; w < target_words; ++w)
             cost_[i] += count_bits(kernel_.word(target_begin + w) & ~row[w]);
-          }
         } else {
-          domains.for_each_value(Variable{arc.target}, [&](Value target_value) {
-            cost_[i] += network.allows(arc, values[i], target_value) ? 0 : 1;
-          });
+          domains.for_each_value(
+              Variable{arc.target},
+              [&](Value target_value) {
+                cost_[i] += network.allows(arc, values[i], target_value) ? 0 : 1;
+              });
         }
       }
     }
     keyed_.clear();
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      keyed_.emplace_back(cost_[i], values[i]);
-    }
+    for (std::size_t i = 0; i < values.size(); ++i) keyed_.emplace_back(cost_[i], values[i]);
     std::sort(keyed_.begin(), keyed_.end());
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      values[i] = keyed_[i].second;
-    }
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = keyed_[i].second;
   }
 
  private:
@@ -125,8 +120,9 @@ ValueSelection::ValueSelection(Kernel& kernel, const SolveOptions& options)
     : kernel_(kernel), order_(options.value_order) {
   if (order_ == ValueOrder::custom) {
     if (options.custom_value_ordering == nullptr) {
-      throw std::invalid_argument("csp::Solver::solve: value_order is custom but "
-                                  "custom_value_ordering is null");
+      throw std::invalid_argument(
+          "csp::Solver::solve: value_order is custom but "
+          "custom_value_ordering is null");
     }
     ordering_ = options.custom_value_ordering;
   } else if (order_ == ValueOrder::least_constraining) {
@@ -187,9 +183,8 @@ void ValueSelection::append_ordered(std::uint32_t var, std::vector<Value>& value
 
 std::unique_ptr<Brancher> make_brancher(Kernel& kernel, VariableOrdering& ordering,
                                         const SolveOptions& options) {
-  if (options.branching == Branching::d_way) {
+  if (options.branching == Branching::d_way)
     return std::make_unique<DWayBrancher>(kernel, ordering, options);
-  }
   return std::make_unique<BinaryBrancher>(kernel, ordering, options);
 }
 

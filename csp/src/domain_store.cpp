@@ -22,8 +22,10 @@ DomainStore DomainStore::from_model(const Model& model) {
     store.spans.push_back(span);
     total_words += (span + 63) / 64;
     if (total_words >= (std::uint64_t{1} << 31)) {
-      throw std::invalid_argument("csp::Solver: the domains of the model need 2^31 or more "
-                                  "bitset words (at variable '" + declared.name + "')");
+      throw std::invalid_argument(
+          "csp::Solver: the domains of the model need 2^31 or more "
+          "bitset words (at variable '" +
+          declared.name + "')");
     }
   }
   store.word_begin.push_back(static_cast<std::uint32_t>(total_words));
@@ -33,12 +35,8 @@ DomainStore DomainStore::from_model(const Model& model) {
     std::uint64_t* domain = store.words.data() + store.word_begin[var];
     if (declared.sparse_values.empty()) {
       const std::uint32_t span = store.spans[var];
-      for (std::uint32_t word = 0; word < span / 64; ++word) {
-        domain[word] = ~std::uint64_t{0};
-      }
-      if (span % 64 != 0) {
-        domain[span / 64] = (std::uint64_t{1} << (span % 64)) - 1;
-      }
+      for (std::uint32_t word = 0; word < span / 64; ++word) domain[word] = ~std::uint64_t{0};
+      if (span % 64 != 0) domain[span / 64] = (std::uint64_t{1} << (span % 64)) - 1;
       store.sizes.push_back(span);
     } else {
       for (const Value v : declared.sparse_values) {

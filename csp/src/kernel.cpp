@@ -13,8 +13,9 @@
 
 namespace csp::detail {
 
-void WatchLists::build(std::uint32_t variable_count,
-                       const std::vector<std::pair<std::uint32_t, std::uint32_t>>& variable_item_pairs) {
+void WatchLists::build(
+    std::uint32_t variable_count,
+    const std::vector<std::pair<std::uint32_t, std::uint32_t>>& variable_item_pairs) {
   // Compressed rows by a counting sort (linear in the pairs: a partial constraint over 10^6
   // variables makes 10^6 pairs). The pairs come in ascending item order, so each row is sorted
   // and a repeated item is next to itself.
@@ -51,11 +52,8 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> scope_pairs(
     const std::vector<std::unique_ptr<Propagator>>& propagators, PropagatorWake wake) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (std::uint32_t index = 0; index < propagators.size(); ++index) {
-    if (propagators[index]->wake() == wake) {
-      for (const Variable x : propagators[index]->scope()) {
-        pairs.emplace_back(x.index, index);
-      }
-    }
+    if (propagators[index]->wake() == wake)
+      for (const Variable x : propagators[index]->scope()) pairs.emplace_back(x.index, index);
   }
   return pairs;
 }
@@ -70,9 +68,8 @@ Kernel::Kernel(Model& model, const BuildCheck& check)
       sizes_(initial_.sizes),
       view_(words_, initial_.word_begin, sizes_, initial_.base) {
   for (const auto& propagator : model.propagators()) {
-    if (propagator->wake() == PropagatorWake::on_complete) {
+    if (propagator->wake() == PropagatorWake::on_complete)
       propagators_on_complete_.push_back(static_cast<std::uint32_t>(propagators_.size()));
-    }
     propagators_.push_back(propagator.get());
   }
   check();
@@ -105,9 +102,7 @@ void Kernel::reset(VariableOrdering& ordering) {
   complete_queue_.reset(propagators_on_complete_.size());
   std::fill(arc_queued_.begin(), arc_queued_.end(), 0);
   std::fill(propagator_queued_.begin(), propagator_queued_.end(), 0);
-  for (std::vector<std::uint32_t>& fixed : newly_fixed_) {
-    fixed.clear();
-  }
+  for (std::vector<std::uint32_t>& fixed : newly_fixed_) fixed.clear();
   running_ = no_propagator;
   failed_ = false;
   wake_arcs_on_any_change_ = false;
@@ -122,9 +117,7 @@ void Kernel::reset(VariableOrdering& ordering) {
 bool Kernel::narrow_word(std::uint32_t var, std::uint32_t slot, std::uint64_t kept) {
   std::uint64_t& word = words_[slot];
   const std::uint64_t removed = word & ~kept;
-  if (removed == 0) {
-    return true;
-  }
+  if (removed == 0) return true;
   const std::uint32_t old_size = sizes_[var];
   const std::uint32_t new_size = old_size - count_bits(removed);
   trail_.push_back({word, var, slot});
@@ -133,20 +126,15 @@ bool Kernel::narrow_word(std::uint32_t var, std::uint32_t slot, std::uint64_t ke
   return on_domain_reduced(var, old_size, new_size);
 }
 
-bool Kernel::on_domain_reduced(std::uint32_t var, std::uint32_t old_size,
-                               std::uint32_t new_size) {
+bool Kernel::on_domain_reduced(std::uint32_t var, std::uint32_t old_size, std::uint32_t new_size) {
   if (new_size == 0) {
-    if (old_size >= 2) {
-      --unfixed_count_;
-    }
+    if (old_size >= 2) --unfixed_count_;
     failed_ = true;
     return false;
   }
   ordering_->domain_size_changed(view_, Variable{var}, old_size, new_size);
   const bool fixed = new_size == 1;
-  if (fixed || wake_arcs_on_any_change_) {
-    enqueue_arcs_from(var);
-  }
+  if (fixed || wake_arcs_on_any_change_) enqueue_arcs_from(var);
   if (fixed) {
     tell_fixed(var, propagators_on_fix_.of(var));
     tell_fixed(var, propagators_on_change_.of(var));
@@ -157,18 +145,14 @@ bool Kernel::on_domain_reduced(std::uint32_t var, std::uint32_t old_size,
       }
     }
   } else {
-    for (const std::uint32_t index : propagators_on_change_.of(var)) {
-      wake(index);
-    }
+    for (const std::uint32_t index : propagators_on_change_.of(var)) wake(index);
   }
   return true;
 }
 
 bool Kernel::remove_value(std::uint32_t var, Value v) {
   const std::uint32_t bit = initial_.bit_of(var, v);
-  if (bit == DomainStore::absent) {
-    return true;
-  }
+  if (bit == DomainStore::absent) return true;
   const std::uint32_t slot = initial_.word_begin[var] + bit / 64;
   return narrow_word(var, slot, ~(std::uint64_t{1} << (bit % 64)));
 }
@@ -197,8 +181,8 @@ bool Kernel::keep_bit_range(std::uint32_t var, std::int64_t first_bit, std::int6
     const std::int64_t high = std::clamp<std::int64_t>(end_bit - std::int64_t{k} * 64, 0, 64);
     std::uint64_t kept = 0;
     if (low < high) {
-      const std::uint64_t below_high = high == 64 ? ~std::uint64_t{0}
-                                                  : (std::uint64_t{1} << high) - 1;
+      const std::uint64_t below_high =
+          high == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << high) - 1;
       kept = below_high & ~((std::uint64_t{1} << low) - 1);
     }
     narrow_word(var, begin + k, kept);
@@ -246,8 +230,8 @@ void Kernel::tell_fixed(std::uint32_t var, std::span<const std::uint32_t> propag
 bool Kernel::revise(const Arc& arc) {
   ++statistics_.revisions;
   revision_source_ = arc.source;
-  const bool consistent = arc.table != BinaryNetwork::no_table ? revise_with_table(arc)
-                                                               : revise_with_predicates(arc);
+  const bool consistent =
+      arc.table != BinaryNetwork::no_table ? revise_with_table(arc) : revise_with_predicates(arc);
   revision_source_ = no_variable;
   return consistent;
 }
@@ -267,17 +251,13 @@ bool Kernel::revise_with_table(const Arc& arc) {
 
   if (sizes_[source] == 1) {
     std::uint32_t k = 0;
-    while (words_[source_begin + k] == 0) {
-      ++k;
-    }
-    const auto bit = k * 64 + static_cast<std::uint32_t>(std::countr_zero(words_[source_begin + k]));
+    while (words_[source_begin + k] == 0) ++k;
+    const auto bit =
+        k * 64 + static_cast<std::uint32_t>(std::countr_zero(words_[source_begin + k]));
     ++statistics_.constraint_checks;
     const std::uint64_t* row = network_.support_row(arc, bit, target_words);
-    for (std::uint32_t w = 0; w < target_words; ++w) {
-      if (!narrow_word(target, target_begin + w, row[w])) {
-        return false;
-      }
-    }
+    for (std::uint32_t w = 0; w < target_words; ++w)
+      if (!narrow_word(target, target_begin + w, row[w])) return false;
     return true;
   }
 
@@ -289,16 +269,11 @@ bool Kernel::revise_with_table(const Arc& arc) {
         const auto bit = k * 64 + static_cast<std::uint32_t>(std::countr_zero(word));
         ++statistics_.constraint_checks;
         const std::uint64_t* row = network_.support_row(arc, bit, target_words);
-        for (std::uint32_t w = 0; w < target_words; ++w) {
-          union_scratch_[w] |= row[w];
-        }
+        for (std::uint32_t w = 0; w < target_words; ++w) union_scratch_[w] |= row[w];
       }
     }
-    for (std::uint32_t w = 0; w < target_words; ++w) {
-      if (!narrow_word(target, target_begin + w, union_scratch_[w])) {
-        return false;
-      }
-    }
+    for (std::uint32_t w = 0; w < target_words; ++w)
+      if (!narrow_word(target, target_begin + w, union_scratch_[w])) return false;
     return true;
   }
 
@@ -310,16 +285,11 @@ bool Kernel::revise_with_table(const Arc& arc) {
       ++statistics_.constraint_checks;
       const std::uint64_t* row = network_.support_row(reverse, bit, source_words);
       bool supported = false;
-      for (std::uint32_t k = 0; k < source_words && !supported; ++k) {
+      for (std::uint32_t k = 0; k < source_words && !supported; ++k)
         supported = (row[k] & words_[source_begin + k]) != 0;
-      }
-      if (!supported) {
-        kept &= ~(std::uint64_t{1} << (bit % 64));
-      }
+      if (!supported) kept &= ~(std::uint64_t{1} << (bit % 64));
     }
-    if (!narrow_word(target, target_begin + w, kept)) {
-      return false;
-    }
+    if (!narrow_word(target, target_begin + w, kept)) return false;
   }
   return true;
 }
@@ -342,13 +312,9 @@ bool Kernel::revise_with_predicates(const Arc& arc) {
           supported = network_.allows(arc, source_value, target_value);
         }
       });
-      if (!supported) {
-        kept &= ~(std::uint64_t{1} << bit_in_word);
-      }
+      if (!supported) kept &= ~(std::uint64_t{1} << bit_in_word);
     }
-    if (!narrow_word(arc.target, target_begin + w, kept)) {
-      return false;
-    }
+    if (!narrow_word(arc.target, target_begin + w, kept)) return false;
   }
   return true;
 }
@@ -370,12 +336,8 @@ bool Kernel::run_propagator(std::uint32_t index) {
   running_ = no_propagator;
   statistics_.constraint_checks += pruner.handed_out_;
   newly_fixed_[index].clear();
-  if (status == PropagationStatus::failed || failed_) {
-    return false;
-  }
-  if (status == PropagationStatus::not_fixpoint && running_woke_itself_) {
-    wake(index);
-  }
+  if (status == PropagationStatus::failed || failed_) return false;
+  if (status == PropagationStatus::not_fixpoint && running_woke_itself_) wake(index);
   return true;
 }
 
@@ -390,17 +352,11 @@ bool Kernel::propagate() {
     if (!arc_queue_.empty()) {
       const std::uint32_t index = arc_queue_.pop();
       arc_queued_[index] = 0;
-      if (!revise(network_.arc(index))) {
-        break;
-      }
+      if (!revise(network_.arc(index))) break;
     } else if (!propagator_queue_.empty()) {
-      if (!run_propagator(propagator_queue_.pop())) {
-        break;
-      }
+      if (!run_propagator(propagator_queue_.pop())) break;
     } else if (!complete_queue_.empty()) {
-      if (!run_propagator(complete_queue_.pop())) {
-        break;
-      }
+      if (!run_propagator(complete_queue_.pop())) break;
     } else {
       return true;
     }
@@ -410,17 +366,13 @@ bool Kernel::propagate() {
 }
 
 void Kernel::clear_queues() {
-  while (!arc_queue_.empty()) {
-    arc_queued_[arc_queue_.pop()] = 0;
-  }
+  while (!arc_queue_.empty()) arc_queued_[arc_queue_.pop()] = 0;
   while (!propagator_queue_.empty()) {
     const std::uint32_t index = propagator_queue_.pop();
     propagator_queued_[index] = 0;
     newly_fixed_[index].clear();  // only queued propagators have news (see tell_fixed)
   }
-  while (!complete_queue_.empty()) {
-    propagator_queued_[complete_queue_.pop()] = 0;
-  }
+  while (!complete_queue_.empty()) propagator_queued_[complete_queue_.pop()] = 0;
   failed_ = false;
 }
 
@@ -431,9 +383,7 @@ bool Kernel::propagate_root(bool all_arcs) {
     if (sizes_[var] == 0) {
       failed_ = true;  // a unary constraint emptied the domain
     } else if (sizes_[var] == 1) {
-      if (!all_arcs) {
-        enqueue_arcs_from(var);
-      }
+      if (!all_arcs) enqueue_arcs_from(var);
       tell_fixed(var, propagators_on_fix_.of(var));
       tell_fixed(var, propagators_on_change_.of(var));
     }
@@ -469,16 +419,12 @@ void Kernel::undo_to(std::size_t mark) {
       continue;
     }
     const std::uint32_t current_size = sizes_[entry.var];
-    const std::uint32_t old_size =
-        current_size + count_bits(entry.payload & ~words_[entry.slot]);
+    const std::uint32_t old_size = current_size + count_bits(entry.payload & ~words_[entry.slot]);
     words_[entry.slot] = entry.payload;
     sizes_[entry.var] = old_size;
-    if (current_size < 2 && old_size >= 2) {
-      ++unfixed_count_;
-    }
-    if (current_size != 0) {
+    if (current_size < 2 && old_size >= 2) ++unfixed_count_;
+    if (current_size != 0)
       ordering_->domain_size_changed(view_, Variable{entry.var}, current_size, old_size);
-    }
   }
 }
 
@@ -515,9 +461,7 @@ void Pruner::save_for_undo(std::uint64_t token) { kernel_.save_for_undo(propagat
 PropagationStatus PartialConstraint::propagate(Pruner& pruner) {
   while (const std::optional<Variable> x = pruner.next_fixed()) {
     const Value v = pruner.domains().value(*x);
-    if (!on_assign(pruner.domains(), *x, v)) {
-      return PropagationStatus::failed;
-    }
+    if (!on_assign(pruner.domains(), *x, v)) return PropagationStatus::failed;
     pruner.save_for_undo(std::uint64_t{x->index} << 32 | static_cast<std::uint32_t>(v));
   }
   return PropagationStatus::fixpoint;

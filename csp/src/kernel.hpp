@@ -27,17 +27,13 @@ class IndexQueue {
   bool empty() const { return count_ == 0; }
   void push(std::uint32_t index) {
     std::size_t tail = head_ + count_;
-    if (tail >= buffer_.size()) {
-      tail -= buffer_.size();
-    }
+    if (tail >= buffer_.size()) tail -= buffer_.size();
     buffer_[tail] = index;
     ++count_;
   }
   std::uint32_t pop() {
     const std::uint32_t index = buffer_[head_];
-    if (++head_ == buffer_.size()) {
-      head_ = 0;
-    }
+    if (++head_ == buffer_.size()) head_ = 0;
     --count_;
     return index;
   }
@@ -157,8 +153,8 @@ class Kernel {
   std::vector<std::vector<std::uint32_t>> newly_fixed_;
   std::uint32_t running_ = no_propagator;  // the propagator inside propagate(), if any
   bool running_woke_itself_ = false;
-  std::uint32_t unfixed_count_ = 0;  // variables with domain size >= 2
-  bool failed_ = false;              // a wipe-out happened during the current propagation
+  std::uint32_t unfixed_count_ = 0;       // variables with domain size >= 2
+  bool failed_ = false;                   // a wipe-out happened during the current propagation
   bool wake_arcs_on_any_change_ = false;  // AC-3 (true) or forward checking (false)
   std::uint32_t revision_source_ = no_variable;  // source of the arc being revised
   VariableOrdering* ordering_ = nullptr;

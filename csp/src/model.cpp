@@ -35,9 +35,9 @@ void Model::reserve(std::size_t variables, std::size_t binary_constraints) {
 
 Variable Model::add_variable(std::string name, Value min, Value max) {
   if (min > max) {
-    throw std::invalid_argument("Model::add_variable: variable '" + name + "' has an empty domain " +
-                                std::to_string(min) + ".." + std::to_string(max) +
-                                " (expected min <= max)");
+    throw std::invalid_argument("Model::add_variable: variable '" + name +
+                                "' has an empty domain " + std::to_string(min) + ".." +
+                                std::to_string(max) + " (expected min <= max)");
   }
   if (std::int64_t{max} - std::int64_t{min} + 1 > max_domain_span) {
     throw std::invalid_argument("Model::add_variable: variable '" + name + "' has domain " +
@@ -60,9 +60,8 @@ Variable Model::add_variable(std::string name, std::vector<Value> values) {
   values.erase(std::unique(values.begin(), values.end()), values.end());
   const Variable x = add_variable(std::move(name), values.front(), values.back());
   if (static_cast<std::int64_t>(values.size()) !=
-      std::int64_t{values.back()} - std::int64_t{values.front()} + 1) {
+      std::int64_t{values.back()} - std::int64_t{values.front()} + 1)
     variables_.back().sparse_values = std::move(values);
-  }
   return x;
 }
 
@@ -72,9 +71,8 @@ std::vector<Variable> Model::add_variables(std::string_view prefix, std::size_t 
   added.reserve(count);
   variables_.reserve(variables_.size() + count);
   degrees_.reserve(degrees_.size() + count);
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = 0; i < count; ++i)
     added.push_back(add_variable(std::string(prefix) + "[" + std::to_string(i) + "]", min, max));
-  }
   return added;
 }
 
@@ -85,14 +83,11 @@ const Model::VariableDeclaration& Model::declaration(Variable x) const {
 
 std::vector<Value> Model::initial_values(Variable x) const {
   const VariableDeclaration& declared = declaration(x);
-  if (!declared.sparse_values.empty()) {
-    return declared.sparse_values;
-  }
+  if (!declared.sparse_values.empty()) return declared.sparse_values;
   std::vector<Value> values;
   values.reserve(static_cast<std::size_t>(std::int64_t{declared.max} - declared.min + 1));
-  for (std::int64_t v = declared.min; v <= declared.max; ++v) {
+  for (std::int64_t v = declared.min; v <= declared.max; ++v)
     values.push_back(static_cast<Value>(v));
-  }
   return values;
 }
 
@@ -105,12 +100,8 @@ void Model::check_declared(Variable x, std::string_view what) const {
 }
 
 void Model::count_scope(std::span<const Variable> scope, std::string_view what) {
-  for (const Variable x : scope) {
-    check_declared(x, what);
-  }
-  for (const Variable x : scope) {
-    ++degrees_[x.index];
-  }
+  for (const Variable x : scope) check_declared(x, what);
+  for (const Variable x : scope) ++degrees_[x.index];
 }
 
 void Model::add_binary_constraint(BinaryConstraint constraint) {
@@ -125,8 +116,8 @@ void Model::add_binary(Variable x, Variable y, BinaryPredicate allowed, std::str
     throw std::invalid_argument("Model::add_binary: " + describe(name, "constraint") +
                                 " has an empty predicate");
   }
-  add_binary_constraint({std::move(name), x, y, BinaryConstraint::Form::predicate,
-                         std::move(allowed), {}});
+  add_binary_constraint(
+      {std::move(name), x, y, BinaryConstraint::Form::predicate, std::move(allowed), {}});
 }
 
 void Model::add_table(Variable x, Variable y, std::vector<std::pair<Value, Value>> pairs,
@@ -147,9 +138,7 @@ void Model::add_forbidden_pairs(Variable x, Variable y, std::vector<std::pair<Va
 }
 
 Propagator& Model::add_propagator(std::unique_ptr<Propagator> propagator) {
-  if (!propagator) {
-    throw std::invalid_argument("Model::add_propagator: null propagator");
-  }
+  if (!propagator) throw std::invalid_argument("Model::add_propagator: null propagator");
   count_scope(propagator->scope(),
               "Model::add_propagator: " + describe(propagator->name(), "propagator"));
   propagators_.push_back(std::move(propagator));
@@ -157,9 +146,7 @@ Propagator& Model::add_propagator(std::unique_ptr<Propagator> propagator) {
 }
 
 PartialConstraint& Model::add_partial(std::unique_ptr<PartialConstraint> constraint) {
-  if (!constraint) {
-    throw std::invalid_argument("Model::add_partial: null constraint");
-  }
+  if (!constraint) throw std::invalid_argument("Model::add_partial: null constraint");
   PartialConstraint& added = *constraint;
   add_propagator(std::move(constraint));
   return added;

@@ -66,13 +66,9 @@ void SearchEngine::run(SolveResult& result) {
     if (!consistent) {
       ++statistics_.failures;
     } else if (kernel_.unfixed_count() == 0) {
-      if (!record_solution(result, status)) {
-        break;
-      }
+      if (!record_solution(result, status)) break;
     } else {
-      if (!may_open_node(status)) {
-        break;
-      }
+      if (!may_open_node(status)) break;
       open_choice_point();
       consistent = try_next_alternative(frames_.back());
       continue;
@@ -87,9 +83,7 @@ void SearchEngine::run(SolveResult& result) {
       status = SearchStatus::exhausted;
       break;
     }
-    if (!may_open_node(status)) {
-      break;
-    }
+    if (!may_open_node(status)) break;
     kernel_.undo_to(frames_.back().trail_mark);
     ++statistics_.backtracks;
     consistent = try_next_alternative(frames_.back());
@@ -124,9 +118,8 @@ bool SearchEngine::record_solution(SolveResult& result, SearchStatus& status) {
   const DomainView& domains = kernel_.domains();
   if (result.solutions.size() < options_.stored_solutions) {
     Solution solution(kernel_.variable_count());
-    for (std::uint32_t var = 0; var < solution.size(); ++var) {
+    for (std::uint32_t var = 0; var < solution.size(); ++var)
       solution[var] = domains.value(Variable{var});
-    }
     result.solutions.push_back(std::move(solution));
   }
   if (options_.on_solution && !options_.on_solution(domains)) {

@@ -26,48 +26,66 @@ Statistics& Statistics::operator+=(const Statistics& other) {
 
 std::string_view to_string(SearchStatus status) {
   switch (status) {
-    case SearchStatus::exhausted: return "exhausted";
-    case SearchStatus::solution_limit: return "solution_limit";
-    case SearchStatus::node_limit: return "node_limit";
-    case SearchStatus::time_limit: return "time_limit";
-    case SearchStatus::cancelled: return "cancelled";
-    case SearchStatus::stopped_by_callback: return "stopped_by_callback";
+    case SearchStatus::exhausted:
+      return "exhausted";
+    case SearchStatus::solution_limit:
+      return "solution_limit";
+    case SearchStatus::node_limit:
+      return "node_limit";
+    case SearchStatus::time_limit:
+      return "time_limit";
+    case SearchStatus::cancelled:
+      return "cancelled";
+    case SearchStatus::stopped_by_callback:
+      return "stopped_by_callback";
   }
   return "unknown";
 }
 
 std::string_view to_string(Propagation propagation) {
   switch (propagation) {
-    case Propagation::forward_checking: return "forward_checking";
-    case Propagation::arc_consistency: return "arc_consistency";
+    case Propagation::forward_checking:
+      return "forward_checking";
+    case Propagation::arc_consistency:
+      return "arc_consistency";
   }
   return "unknown";
 }
 
 std::string_view to_string(Branching branching) {
   switch (branching) {
-    case Branching::binary: return "binary";
-    case Branching::d_way: return "d_way";
+    case Branching::binary:
+      return "binary";
+    case Branching::d_way:
+      return "d_way";
   }
   return "unknown";
 }
 
 std::string_view to_string(VariableOrder order) {
   switch (order) {
-    case VariableOrder::input: return "input";
-    case VariableOrder::smallest_domain: return "smallest_domain";
-    case VariableOrder::domain_over_degree: return "domain_over_degree";
-    case VariableOrder::custom: return "custom";
+    case VariableOrder::input:
+      return "input";
+    case VariableOrder::smallest_domain:
+      return "smallest_domain";
+    case VariableOrder::domain_over_degree:
+      return "domain_over_degree";
+    case VariableOrder::custom:
+      return "custom";
   }
   return "unknown";
 }
 
 std::string_view to_string(ValueOrder order) {
   switch (order) {
-    case ValueOrder::ascending: return "ascending";
-    case ValueOrder::descending: return "descending";
-    case ValueOrder::least_constraining: return "least_constraining";
-    case ValueOrder::custom: return "custom";
+    case ValueOrder::ascending:
+      return "ascending";
+    case ValueOrder::descending:
+      return "descending";
+    case ValueOrder::least_constraining:
+      return "least_constraining";
+    case ValueOrder::custom:
+      return "custom";
   }
   return "unknown";
 }
@@ -82,8 +100,9 @@ SolveResult solve_on(detail::Kernel& kernel, const Model& model, const SolveOpti
   VariableOrdering* ordering = options.custom_variable_ordering;
   if (options.variable_order == VariableOrder::custom) {
     if (ordering == nullptr) {
-      throw std::invalid_argument("csp::Solver::solve: variable_order is custom but "
-                                  "custom_variable_ordering is null");
+      throw std::invalid_argument(
+          "csp::Solver::solve: variable_order is custom but "
+          "custom_variable_ordering is null");
     }
   } else {
     builtin_ordering = detail::make_builtin_ordering(options.variable_order, model);
@@ -91,9 +110,8 @@ SolveResult solve_on(detail::Kernel& kernel, const Model& model, const SolveOpti
   }
   const std::unique_ptr<detail::Brancher> brancher =
       detail::make_brancher(kernel, *ordering, options);
-  if (!(options.limits.seconds >= 0.0)) {
+  if (!(options.limits.seconds >= 0.0))
     throw std::invalid_argument("csp::Solver::solve: the time limit must be >= 0 seconds");
-  }
   kernel.reset(*ordering);
   SolveResult result;
   try {
@@ -119,7 +137,9 @@ SolveResult Solver::solve(const SolveOptions& options) {
   if (!kernel_) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
-    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+    const auto elapsed = [&] {
+      return std::chrono::duration<double>(Clock::now() - start).count();
+    };
     const detail::BuildCheck check = [&] {
       if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed))
         throw detail::BuildInterrupted{SearchStatus::cancelled};

@@ -20,15 +20,11 @@ class InputOrdering final : public VariableOrdering {
 
   void domain_size_changed(const DomainView&, Variable x, std::uint32_t old_size,
                            std::uint32_t new_size) override {
-    if (!is_candidate(old_size) && is_candidate(new_size) && x.index < cursor_) {
-      cursor_ = x.index;
-    }
+    if (!is_candidate(old_size) && is_candidate(new_size) && x.index < cursor_) cursor_ = x.index;
   }
 
   Variable select(const DomainView& domains) override {
-    while (!is_candidate(domains.size(Variable{cursor_}))) {
-      ++cursor_;
-    }
+    while (!is_candidate(domains.size(Variable{cursor_}))) ++cursor_;
     return Variable{cursor_};
   }
 
@@ -54,9 +50,8 @@ struct SmallestDomainOverDegreeFirst {
 
   explicit SmallestDomainOverDegreeFirst(const Model& model) {
     degrees.reserve(model.variable_count());
-    for (std::uint32_t var = 0; var < model.variable_count(); ++var) {
+    for (std::uint32_t var = 0; var < model.variable_count(); ++var)
       degrees.push_back(model.degree(Variable{var}));
-    }
   }
   // size_a / degree_a < size_b / degree_b, exactly, as size_a * degree_b < size_b * degree_a;
   // a variable of degree 0 compares as +infinity, i.e. after every constrained one.
@@ -85,32 +80,27 @@ class HeapOrdering final : public VariableOrdering {
         heap_.push_back(var);
       }
     }
-    for (std::size_t slot = heap_.size() / 2; slot-- > 0;) {
+    for (std::size_t slot = heap_.size() / 2; slot-- > 0;)
       sift_down(static_cast<std::uint32_t>(slot));
-    }
   }
 
   void domain_size_changed(const DomainView&, Variable x, std::uint32_t old_size,
                            std::uint32_t new_size) override {
     const bool was_candidate = is_candidate(old_size);
     const bool is_now_candidate = is_candidate(new_size);
-    if (was_candidate && is_now_candidate) {
-      if (new_size < old_size) {
+    if (was_candidate && is_now_candidate)
+      if (new_size < old_size)
         sift_up(position_[x.index]);
-      } else {
+      else
         sift_down(position_[x.index]);
-      }
-    } else if (was_candidate) {
+    else if (was_candidate)
       erase(x.index);
-    } else if (is_now_candidate) {
+    else if (is_now_candidate)
       insert(x.index);
-    }
   }
 
   Variable select(const DomainView&) override {
-    if (heap_.empty()) {
-      throw std::logic_error("csp: select() called with every variable fixed");
-    }
+    if (heap_.empty()) throw std::logic_error("csp: select() called with every variable fixed");
     return Variable{heap_.front()};
   }
 
@@ -125,9 +115,7 @@ class HeapOrdering final : public VariableOrdering {
     const std::uint32_t var = heap_[slot];
     while (slot > 0) {
       const std::uint32_t parent = (slot - 1) / 2;
-      if (!before_(var, heap_[parent])) {
-        break;
-      }
+      if (!before_(var, heap_[parent])) break;
       place(slot, heap_[parent]);
       slot = parent;
     }
@@ -138,15 +126,9 @@ class HeapOrdering final : public VariableOrdering {
     const auto count = static_cast<std::uint32_t>(heap_.size());
     while (true) {
       std::uint32_t child = 2 * slot + 1;
-      if (child >= count) {
-        break;
-      }
-      if (child + 1 < count && before_(heap_[child + 1], heap_[child])) {
-        ++child;
-      }
-      if (!before_(heap_[child], var)) {
-        break;
-      }
+      if (child >= count) break;
+      if (child + 1 < count && before_(heap_[child + 1], heap_[child])) ++child;
+      if (!before_(heap_[child], var)) break;
       place(slot, heap_[child]);
       slot = child;
     }

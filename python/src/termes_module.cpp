@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
-#include <future>
 #include <functional>
+#include <future>
 #include <limits>
 #include <map>
 #include <optional>
@@ -28,19 +28,19 @@
 
 #include "bfd/registry.hpp"
 #include "termes/compilers/compiler.hpp"
-#include "termes/generators/generators.hpp"
-#include "termes/model/input_error.hpp"
-#include "termes/model/map.hpp"
-#include "termes/io/map_json.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
 #include "termes/construction/probability_check.hpp"
-#include "termes/io/render.hpp"
-#include "termes/repair/repair.hpp"
 #include "termes/construction/simulation.hpp"
-#include "termes/model/structure.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
+#include "termes/io/render.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/model/map.hpp"
+#include "termes/model/structure.hpp"
 #include "termes/model/validator.hpp"
+#include "termes/repair/repair.hpp"
 
 namespace py = pybind11;
 using namespace termes;
@@ -124,10 +124,9 @@ py::tuple cell_tuple(const Structure& s, Index i) {
 // (r, c) from Python to a cell index, refusing cells off the grid with ValueError.
 Index index_of(const Structure& s, const CellTuple& cell, const char* what) {
   if (!s.in_grid(cell.first, cell.second))
-    throw std::invalid_argument(std::string(what) + " (" + std::to_string(cell.first) + "," +
-                                std::to_string(cell.second) + ") is not on the " +
-                                std::to_string(s.rows()) + " x " + std::to_string(s.cols()) +
-                                " grid");
+    throw std::invalid_argument(
+        std::string(what) + " (" + std::to_string(cell.first) + "," + std::to_string(cell.second) +
+        ") is not on the " + std::to_string(s.rows()) + " x " + std::to_string(s.cols()) + " grid");
   return s.index(static_cast<std::uint32_t>(cell.first), static_cast<std::uint32_t>(cell.second));
 }
 
@@ -192,8 +191,8 @@ Structure structure_from_heights(const py::object& heights_object, std::optional
 }
 
 py::array_t<std::int64_t> heights_array(const Structure& s) {
-  py::array_t<std::int64_t> out({static_cast<py::ssize_t>(s.rows()),
-                                 static_cast<py::ssize_t>(s.cols())});
+  py::array_t<std::int64_t> out(
+      {static_cast<py::ssize_t>(s.rows()), static_cast<py::ssize_t>(s.cols())});
   auto h = out.mutable_unchecked<2>();
   for (std::uint32_t r = 0; r < s.rows(); ++r)
     for (std::uint32_t c = 0; c < s.cols(); ++c) h(r, c) = s.height(s.index(r, c));
@@ -272,7 +271,9 @@ std::string map_json(const PyMap& m) {
   return format_map_json(m.structure, m.map, extra);
 }
 
-PyMap map_from_file(MapFile file) { return PyMap{std::move(file.structure), std::move(file.map), {}}; }
+PyMap map_from_file(MapFile file) {
+  return PyMap{std::move(file.structure), std::move(file.map), {}};
+}
 
 std::string render_map_svg(const PyMap& m) {
   RenderOptions options;
@@ -354,8 +355,9 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
   options.cancel = &cancel;
   // The structure is copied: the Python object may be changed or freed by another thread while
   // the GIL is released.
-  CompileResult result = run_interruptibly(
-      cancel, [&compiler, structure, &options] { return run_compiler(compiler, structure, options); });
+  CompileResult result = run_interruptibly(cancel, [&compiler, structure, &options] {
+    return run_compiler(compiler, structure, options);
+  });
   PyResult out;
   out.structure = structure;
   out.compiler = compiler.name();
@@ -401,8 +403,10 @@ PyRepair repair(const Structure& structure, std::optional<std::size_t> max_chang
   if (max_step < 1) throw std::invalid_argument("max_step must be at least 1");
   RepairOptions options;
   options.max_changes = max_changes;
-  if (changes == "raise") options.direction = HeightChangeDirection::raise;
-  else if (changes == "lower") options.direction = HeightChangeDirection::lower;
+  if (changes == "raise")
+    options.direction = HeightChangeDirection::raise;
+  else if (changes == "lower")
+    options.direction = HeightChangeDirection::lower;
   else if (changes != "any")
     throw std::invalid_argument("changes must be 'raise', 'lower' or 'any', not '" + changes + "'");
   options.max_step = max_step;
@@ -442,7 +446,8 @@ PyGenerated generate_structure(const std::string& family_name, std::uint32_t siz
   const std::optional<Family> family = family_from_string(family_name);
   if (!family) {
     std::string names;
-    for (const Family f : all_families) names += (names.empty() ? "" : ", ") + std::string(to_string(f));
+    for (const Family f : all_families)
+      names += (names.empty() ? "" : ", ") + std::string(to_string(f));
     throw std::invalid_argument("unknown family '" + family_name + "'; known: " + names);
   }
   GeneratorOptions options;
@@ -466,12 +471,13 @@ PyMap optimize_map(const Structure& structure, const PyMap& map, const std::stri
   require_well_formed(structure);
   require_same_grid(structure, map);
   if (method != "auto" && method != "slsqp" && method != "gradient")
-    throw std::invalid_argument("method must be 'auto', 'slsqp' or 'gradient', not '" + method + "'");
+    throw std::invalid_argument("method must be 'auto', 'slsqp' or 'gradient', not '" + method +
+                                "'");
   if (time_limit < 0 || !std::isfinite(time_limit))
     throw std::invalid_argument("time_limit must be a non-negative number of seconds");
   if (const ValidationReport report = validate_map(structure, map.map); !report.valid())
-    throw std::invalid_argument("not a valid map (" + report.summary() + "): " +
-                                report.lines(1).front());
+    throw std::invalid_argument("not a valid map (" + report.summary() +
+                                "): " + report.lines(1).front());
   PyMap out{structure, map.map, {}};
   py::gil_scoped_release release;
   const TransitionGraph graph(structure, map.map);
@@ -482,24 +488,23 @@ PyMap optimize_map(const Structure& structure, const PyMap& map, const std::stri
   options.time_limit_seconds = time_limit;
   if (max_iterations > 0) options.max_iterations = max_iterations;
   // "auto" as in `termes optimize`: SLSQP while its dense matrices stay small.
-  options.method = method == "slsqp" || (method == "auto" &&
-                                         free_variable_count(graph) <= slsqp_variable_limit)
-                       ? OptimizationMethod::slsqp
-                       : OptimizationMethod::projected_gradient;
-  const OptimizationResult result =
-      optimize_transition_probabilities(objective, uniform_transition_probabilities(graph), options);
+  options.method =
+      method == "slsqp" || (method == "auto" && free_variable_count(graph) <= slsqp_variable_limit)
+          ? OptimizationMethod::slsqp
+          : OptimizationMethod::projected_gradient;
+  const OptimizationResult result = optimize_transition_probabilities(
+      objective, uniform_transition_probabilities(graph), options);
   out.map.clear_probabilities();
   store_transition_probabilities(graph, result.transition, out.map);
-  out.optimization = PyMap::Optimization{to_string(options.method), min_probability,
-                                         result.initial_objective, result.objective,
-                                         result.iterations, result.evaluations, result.seconds,
-                                         result.stop_reason};
+  out.optimization = PyMap::Optimization{
+      to_string(options.method), min_probability,    result.initial_objective, result.objective,
+      result.iterations,         result.evaluations, result.seconds,           result.stop_reason};
   return out;
 }
 
 PySimulation simulate(const Structure& structure, const PyMap& map, std::uint32_t robots,
-                      std::uint32_t runs, std::uint64_t seed, bool uniform,
-                      std::uint64_t max_steps, double time_limit, const std::string& spacing) {
+                      std::uint32_t runs, std::uint64_t seed, bool uniform, std::uint64_t max_steps,
+                      double time_limit, const std::string& spacing) {
   require_well_formed(structure);
   require_same_grid(structure, map);
   if (robots < 1) throw std::invalid_argument("robots must be at least 1");
@@ -614,17 +619,21 @@ PYBIND11_MODULE(_termes, m) {
                         "A grid of target heights with one start and one or more exits.")
       .def_static(
           "from_text",
-          [](const std::string& text, const std::string& name) { return parse_structure(text, name); },
+          [](const std::string& text, const std::string& name) {
+            return parse_structure(text, name);
+          },
           py::arg("text"), py::arg("name") = "<string>",
           "Parses the structure text format; `name` appears in InputError messages.")
-      .def_static("read", [](const std::string& path) { return read_structure_file(path); },
-                  py::arg("path"), "Reads a structure file.")
+      .def_static(
+          "read", [](const std::string& path) { return read_structure_file(path); },
+          py::arg("path"), "Reads a structure file.")
       .def_static("from_heights", &structure_from_heights, py::arg("heights"),
                   py::arg("start") = py::none(), py::arg("exits") = std::vector<CellTuple>{},
                   "A structure from a 2-D integer array of heights (0: no location), the start "
                   "(r, c) and the exits [(r, c), ...].")
       .def_property_readonly("heights", &heights_array, "The heights as a new (rows, cols) array.")
-      .def_property_readonly("start", [](const Structure& s) { return optional_cell(s, s.start()); })
+      .def_property_readonly(
+          "start", [](const Structure& s) { return optional_cell(s, s.start()); })
       .def_property_readonly("exits", &exit_list)
       .def_property_readonly("rows", &Structure::rows)
       .def_property_readonly("cols", &Structure::cols)
@@ -634,37 +643,47 @@ PYBIND11_MODULE(_termes, m) {
           "problem", [](const Structure& s) { return structure_problem(s); },
           "Why the structure is not well formed (no start, no exit, ...), or ''.")
       .def("to_text", &format_structure, "The structure text format.")
-      .def("to_ascii", [](const Structure& s) { return render_ascii(s); })
-      .def("_repr_svg_", [](const Structure& s) { return render_svg(s); })
+      .def(
+          "to_ascii", [](const Structure& s) { return render_ascii(s); })
+      .def(
+          "_repr_svg_", [](const Structure& s) { return render_svg(s); })
       .def(py::self == py::self)
-      .def("__repr__", [](const Structure& s) {
-        return "<termes.Structure " + std::to_string(s.rows()) + "x" + std::to_string(s.cols()) +
-               ", " + std::to_string(s.location_count()) + " locations, " +
-               std::to_string(s.brick_count()) + " bricks>";
-      });
+      .def(
+          "__repr__",
+          [](const Structure& s) {
+            return "<termes.Structure " + std::to_string(s.rows()) + "x" +
+                   std::to_string(s.cols()) + ", " + std::to_string(s.location_count()) +
+                   " locations, " + std::to_string(s.brick_count()) + " bricks>";
+          });
 
   py::class_<PyMap>(m, "Map", "A map: a direction for every pair of neighbouring locations.")
-      .def_static("from_json",
-                  [](const std::string& text, const std::string& name) {
-                    return map_from_file(parse_map_json(text, name));
-                  },
-                  py::arg("text"), py::arg("name") = "<string>",
-                  "Parses termes-map/1 JSON (with the structure it describes).")
-      .def_property_readonly("structure", [](const PyMap& p) { return p.structure; })
-      .def_property_readonly("rows", [](const PyMap& p) { return p.map.rows(); })
-      .def_property_readonly("cols", [](const PyMap& p) { return p.map.cols(); })
+      .def_static(
+          "from_json",
+          [](const std::string& text, const std::string& name) {
+            return map_from_file(parse_map_json(text, name));
+          },
+          py::arg("text"), py::arg("name") = "<string>",
+          "Parses termes-map/1 JSON (with the structure it describes).")
+      .def_property_readonly(
+          "structure", [](const PyMap& p) { return p.structure; })
+      .def_property_readonly(
+          "rows", [](const PyMap& p) { return p.map.rows(); })
+      .def_property_readonly(
+          "cols", [](const PyMap& p) { return p.map.cols(); })
       .def_property_readonly(
           "edges", [](const PyMap& p) { return edges_array(p.structure, directed_edges(p)); },
           "Directed edges as an (n, 4) array of r1, c1, r2, c2.")
-      .def_property_readonly("has_probabilities",
-                             [](const PyMap& p) { return p.map.has_probabilities(); })
+      .def_property_readonly(
+          "has_probabilities", [](const PyMap& p) { return p.map.has_probabilities(); })
       .def(
           "probability",
           [](const PyMap& p, const CellTuple& from, const CellTuple& to) {
-            const Index a = index_of(p.structure, from, "cell"), b = index_of(p.structure, to, "cell");
+            const Index a = index_of(p.structure, from, "cell"),
+                        b = index_of(p.structure, to, "cell");
             const Cell ca = p.structure.cell(a), cb = p.structure.cell(b);
             if ((ca.row > cb.row ? ca.row - cb.row : cb.row - ca.row) +
-                    (ca.col > cb.col ? ca.col - cb.col : cb.col - ca.col) != 1)
+                    (ca.col > cb.col ? ca.col - cb.col : cb.col - ca.col) !=
+                1)
               throw std::invalid_argument("the cells are not neighbours");
             return p.map.probability(a, b);
           },
@@ -691,17 +710,20 @@ PYBIND11_MODULE(_termes, m) {
       .def("to_json", &map_json, "termes-map/1 JSON, the structure included.")
       .def("to_ascii", &render_map_ascii)
       .def("_repr_svg_", &render_map_svg)
-      .def("__eq__", [](const PyMap& a, const PyMap& b) {
-        return a.structure == b.structure && a.map == b.map;
-      })
-      .def("__repr__", [](const PyMap& p) {
-        return "<termes.Map " + std::to_string(p.map.rows()) + "x" + std::to_string(p.map.cols()) +
-               ", " + std::to_string(directed_edges(p).size()) + " edges" +
-               (p.map.has_probabilities() ? ", with probabilities>" : ">");
-      });
+      .def(
+          "__eq__", [](const PyMap& a,
+                       const PyMap& b) { return a.structure == b.structure && a.map == b.map; })
+      .def(
+          "__repr__",
+          [](const PyMap& p) {
+            return "<termes.Map " + std::to_string(p.map.rows()) + "x" +
+                   std::to_string(p.map.cols()) + ", " + std::to_string(directed_edges(p).size()) +
+                   " edges" + (p.map.has_probabilities() ? ", with probabilities>" : ">");
+          });
 
-  m.def("read_map", [](const std::string& path) { return map_from_file(read_map_file(path)); },
-        py::arg("path"), "Reads a termes-map/1 JSON file.");
+  m.def(
+      "read_map", [](const std::string& path) { return map_from_file(read_map_file(path)); },
+      py::arg("path"), "Reads a termes-map/1 JSON file.");
 
   py::class_<PyResult>(m, "Result", "What a compiler returned.")
       .def_readonly("compiler", &PyResult::compiler)
@@ -710,7 +732,8 @@ PYBIND11_MODULE(_termes, m) {
       .def_readonly("reason", &PyResult::reason)
       .def_readonly("highlighted", &PyResult::highlighted,
                     "Locations a picture should mark, e.g. where a compiler got stuck.")
-      .def_property_readonly("stats", [](const PyResult& r) { return statistics_dict(r.statistics); })
+      .def_property_readonly("stats",
+                             [](const PyResult& r) { return statistics_dict(r.statistics); })
       .def("_repr_svg_", &render_result_svg)
       .def("__repr__", [](const PyResult& r) {
         return "<termes.Result " + r.compiler + ": " + r.status + ">";
@@ -731,10 +754,10 @@ PYBIND11_MODULE(_termes, m) {
       .def_readonly("lower_bound", &PyRepair::lower_bound,
                     "No repair with fewer changes exists (proved).")
       .def_readonly("reason", &PyRepair::reason)
-      .def_property_readonly("stats", [](const PyRepair& r) { return statistics_dict(r.statistics); })
+      .def_property_readonly("stats",
+                             [](const PyRepair& r) { return statistics_dict(r.statistics); })
       .def("__repr__", [](const PyRepair& r) {
-        return "<termes.Repair " + r.status + ", " + std::to_string(r.changes.size()) +
-               " changes>";
+        return "<termes.Repair " + r.status + ", " + std::to_string(r.changes.size()) + " changes>";
       });
   m.def("repair", &repair, py::arg("structure"), py::arg("max_changes") = py::none(),
         py::arg("changes") = "any", py::arg("max_step") = RepairOptions{}.max_step,
@@ -750,10 +773,10 @@ PYBIND11_MODULE(_termes, m) {
       .def_readonly("summary", &PyValidation::summary)
       .def_readonly("counts", &PyValidation::counts, "violations per property 0..5")
       .def("__bool__", [](const PyValidation& v) { return v.valid; })
-      .def("__iter__", [](const PyValidation& v) {
-        return py::iter(py::make_tuple(v.valid, v.lines));
-      })
-      .def("__repr__", [](const PyValidation& v) { return "<termes.Validation " + v.summary + ">"; });
+      .def("__iter__",
+           [](const PyValidation& v) { return py::iter(py::make_tuple(v.valid, v.lines)); })
+      .def("__repr__",
+           [](const PyValidation& v) { return "<termes.Validation " + v.summary + ">"; });
   m.def("validate", &validate, py::arg("structure"), py::arg("map"),
         "Checks every property of a valid map (docs/formats.md).");
 
@@ -761,9 +784,8 @@ PYBIND11_MODULE(_termes, m) {
       .def_readonly("structure", &PyGenerated::structure)
       .def_readonly("witness", &PyGenerated::witness, "A valid map (buildable families), or None.")
       .def_readonly("unbuildable_reason", &PyGenerated::unbuildable_reason)
-      .def("__iter__", [](const PyGenerated& g) {
-        return py::iter(py::make_tuple(g.structure, g.witness));
-      });
+      .def("__iter__",
+           [](const PyGenerated& g) { return py::iter(py::make_tuple(g.structure, g.witness)); });
   m.def("generate", &generate_structure, py::arg("family"), py::arg("size"), py::arg("seed") = 1,
         py::arg("max_height") = GeneratorOptions{}.max_height,
         py::arg("holes") = GeneratorOptions{}.holes, py::arg("exits") = GeneratorOptions{}.exits,
@@ -785,11 +807,12 @@ PYBIND11_MODULE(_termes, m) {
       .def_readonly("outcomes", &PySimulation::outcomes,
                     "'completed', 'deadlock', 'step-limit' or 'time-limit' per run")
       .def_readonly("robots", &PySimulation::robots)
-      .def_property_readonly("completed", [](const PySimulation& s) {
-        for (const std::string& o : s.outcomes)
-          if (o != to_string(SimulationOutcome::completed)) return false;
-        return true;
-      })
+      .def_property_readonly("completed",
+                             [](const PySimulation& s) {
+                               for (const std::string& o : s.outcomes)
+                                 if (o != to_string(SimulationOutcome::completed)) return false;
+                               return true;
+                             })
       .def("__repr__", [](const PySimulation& s) {
         return "<termes.Simulation " + std::to_string(s.outcomes.size()) + " runs, " +
                std::to_string(s.robots) + " robots>";

@@ -37,7 +37,8 @@ TEST_CASE("termes compile with a CSP compiler: 0 and a map for the bundled examp
 TEST_CASE("termes compile with a CSP compiler: 10 and the reason when unbuildable",
           "[cli][csp-compilers]") {
   // A walled-off pocket entered through one cell: only the search finds out.
-  const std::string pocket = write_structure("pocket.txt", "1S 1 1 1E\n1 1 . .\n1 . 1 1\n1 1 1 1\n");
+  const std::string pocket =
+      write_structure("pocket.txt", "1S 1 1 1E\n1 1 . .\n1 . 1 1\n1 1 1 1\n");
   for (const std::string compiler : csp_compilers) {
     INFO(compiler);
     const auto run = run_program(termes_cli + " compile " + pocket + " --compiler " + compiler);
@@ -58,18 +59,19 @@ TEST_CASE("termes compile with a CSP compiler: 11 when a limit stops the search"
       "1 1 1 1 1 1 1 . 1 1\n1 1 1 1 1 1 1 1 1 1\n");
   for (const std::string compiler : csp_compilers) {
     INFO(compiler);
-    const auto by_time =
-        run_program(termes_cli + " compile " + pocket + " --compiler " + compiler + " --time-limit 0.2");
+    const auto by_time = run_program(termes_cli + " compile " + pocket + " --compiler " + compiler +
+                                     " --time-limit 0.2");
     CHECK(by_time.status == 11);
     CHECK_THAT(by_time.err, Catch::Contains("time limit of 0.2 s reached"));
-    const auto by_nodes =
-        run_program(termes_cli + " compile " + pocket + " --compiler " + compiler + " --node-limit 500");
+    const auto by_nodes = run_program(termes_cli + " compile " + pocket + " --compiler " +
+                                      compiler + " --node-limit 500");
     CHECK(by_nodes.status == 11);
     CHECK_THAT(by_nodes.err, Catch::Contains("node limit of 500 reached"));
   }
 }
 
-TEST_CASE("termes compile: ordering names are listed in --help and checked", "[cli][csp-compilers]") {
+TEST_CASE("termes compile: ordering names are listed in --help and checked",
+          "[cli][csp-compilers]") {
   const auto help = run_program(termes_cli + " compile --help");
   CHECK(help.status == 0);
   CHECK_THAT(help.out, Catch::Contains("closest-to-start"));

@@ -10,10 +10,10 @@
 #include <string>
 
 #include "support/run_program.hpp"
-#include "termes/generators/generators.hpp"
-#include "termes/io/map_json.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
 #include "termes/io/structure_format.hpp"
 #include "termes/model/validator.hpp"
 
@@ -72,9 +72,9 @@ TEST_CASE("termes optimize writes a valid map with feasible probabilities", "[cl
 TEST_CASE("optimize's time limit covers reading and writing", "[cli][optimize][limits]") {
   const StructureAndMapScratch scratch;
   // Reading alone takes longer than a microsecond: nothing is optimised or written.
-  const ProgramRun none = run_termes("optimize " + scratch.path("s.txt") + " " +
-                                     scratch.path("m.json") + " --time-limit 0.000001 --output " +
-                                     scratch.path("late.json"));
+  const ProgramRun none =
+      run_termes("optimize " + scratch.path("s.txt") + " " + scratch.path("m.json") +
+                 " --time-limit 0.000001 --output " + scratch.path("late.json"));
   // Depending on where the limit strikes: while reading ("reached while reading and checking
   // the input"), or after, when the time to write would not fit ("leaves no time to optimise").
   CHECK(none.status == 11);
@@ -82,9 +82,9 @@ TEST_CASE("optimize's time limit covers reading and writing", "[cli][optimize][l
   CHECK_THAT(none.err, Catch::Contains("nothing written"));
   CHECK_FALSE(fs::exists(scratch.path("late.json")));
   // A missing output folder is reported before any work.
-  const ProgramRun nowhere = run_termes("optimize " + scratch.path("s.txt") + " " +
-                                        scratch.path("m.json") + " --output " +
-                                        scratch.path("no-such-folder/o.json"));
+  const ProgramRun nowhere =
+      run_termes("optimize " + scratch.path("s.txt") + " " + scratch.path("m.json") + " --output " +
+                 scratch.path("no-such-folder/o.json"));
   CHECK(nowhere.status == 2);
   CHECK_THAT(nowhere.err, Catch::Contains("does not exist"));
   // A limit with room to spare changes nothing.
@@ -100,7 +100,8 @@ TEST_CASE("termes simulate prints one row per run and the summary", "[cli][simul
                                     scratch.path("m.json") + " --robots 3 --runs 3 --seed 7");
   REQUIRE(run.status == 0);
   // Standard output is one CSV: the header and a row of six fields per run, nothing else.
-  CHECK_THAT(run.out, Catch::StartsWith("run,seed,outcome,steps,trips,wasted_trips\n1,7,completed,"));
+  CHECK_THAT(run.out,
+             Catch::StartsWith("run,seed,outcome,steps,trips,wasted_trips\n1,7,completed,"));
   CHECK_THAT(run.out, Catch::Contains("\n3,9,completed,"));
   std::istringstream rows(run.out);
   std::size_t row_count = 0;
@@ -144,7 +145,8 @@ TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate
   const ProgramRun good = run_termes("validate " + structure + " " + scratch.path("good.json"));
   CHECK(good.status == 0);
   CHECK(good.out == "valid map: 9 locations, probabilities sum to 1\n");
-  const ProgramRun simulated = run_termes("simulate " + structure + " " + scratch.path("good.json"));
+  const ProgramRun simulated =
+      run_termes("simulate " + structure + " " + scratch.path("good.json"));
   CHECK(simulated.status == 0);
   CHECK_THAT(simulated.err, !Catch::Contains("no transition probabilities"));
 
@@ -163,33 +165,40 @@ TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate
   std::vector<Broken> broken;
   {  // The start's two edges: one loses its probability, the other keeps what it had.
     termes::Map m(s);
-    for_each_adjacent_pair(s, [&](termes::Index a, termes::Index b) {
-      if (file.map.points(a, b)) m.set_edge(a, b);
-      if (file.map.points(b, a)) m.set_edge(b, a);
-    });
+    for_each_adjacent_pair(
+        s,
+        [&](termes::Index a, termes::Index b) {
+          if (file.map.points(a, b)) m.set_edge(a, b);
+          if (file.map.points(b, a)) m.set_edge(b, a);
+        });
     for_each_adjacent_pair(s, [&](termes::Index a, termes::Index b) {
       for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, a}})
         if (file.map.has_probability(u, v) && !(u == at(0, 0) && v == at(0, 1)))
           m.set_probability(u, v, file.map.probability(u, v));
     });
-    broken.push_back({"missing", m, "probabilities at (0,0): no probability for the edge to (0,1)"});
+    broken.push_back(
+        {"missing", m, "probabilities at (0,0): no probability for the edge to (0,1)"});
   }
   {
     termes::Map m = file.map;
     m.set_probability(at(0, 0), at(0, 1), 0.0);
     m.set_probability(at(0, 0), at(1, 0), 1.0);
-    broken.push_back({"zero", m, "probabilities at (0,0): 0 for the edge to (0,1): robots never take it"});
+    broken.push_back(
+        {"zero", m, "probabilities at (0,0): 0 for the edge to (0,1): robots never take it"});
   }
   {
     termes::Map m = file.map;
     m.set_probability(at(0, 0), at(0, 1), 0.7);
     m.set_probability(at(0, 0), at(1, 0), 0.7);
-    broken.push_back({"sum", m, "probabilities at (0,0): the outgoing probabilities sum to 1.4, not 1"});
+    broken.push_back(
+        {"sum", m, "probabilities at (0,0): the outgoing probabilities sum to 1.4, not 1"});
   }
   {
     termes::Map m = file.map;
     m.set_probability(at(1, 2), at(2, 2), 0.5);
-    broken.push_back({"steep", m, "probabilities at (1,2): 0.5 to (2,2), an edge robots cannot walk (heights 3 and 1)"});
+    broken.push_back(
+        {"steep", m,
+         "probabilities at (1,2): 0.5 to (2,2), an edge robots cannot walk (heights 3 and 1)"});
   }
   for (const Broken& b : broken) {
     INFO(b.name);
@@ -199,7 +208,8 @@ TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate
     CHECK(invalid.status == 1);
     CHECK_THAT(invalid.out, Catch::Contains(b.line));
     CHECK_THAT(invalid.err, Catch::StartsWith("probabilities: 1 problem ("));
-    const ProgramRun warned = run_termes("validate " + structure + " " + path + " --warn-probabilities");
+    const ProgramRun warned =
+        run_termes("validate " + structure + " " + path + " --warn-probabilities");
     CHECK(warned.status == 0);
     CHECK(warned.out == "valid map: 9 locations\n");
     CHECK_THAT(warned.err, Catch::Contains(std::string("warning: ") + b.line));
@@ -212,7 +222,8 @@ TEST_CASE("validate and simulate check the map's probabilities", "[cli][simulate
     CHECK_THAT(refused.err, Catch::Contains("--uniform"));
     CHECK_THAT(refused.err, Catch::Contains("termes optimize"));
     CHECK(run_termes("simulate " + structure + " " + path + " --uniform").status == 0);
-    const ProgramRun anyway = run_termes("simulate " + structure + " " + path + " --warn-probabilities --max-steps 100000");
+    const ProgramRun anyway = run_termes("simulate " + structure + " " + path +
+                                         " --warn-probabilities --max-steps 100000");
     CHECK_THAT(anyway.err, Catch::Contains("simulating anyway"));
     CHECK_THAT(anyway.out, Catch::StartsWith("run,seed,outcome,steps,trips,wasted_trips\n1,1,"));
   }

@@ -37,18 +37,18 @@ TEST_CASE("termes repair: writes the repaired structure and its map, lists the c
         termes::CompileStatus::map);
 
   // The picture marks the changed location and names the change.
-  const auto ascii = run_program(termes_cli + " render " + dir + "/r.txt --changes-from " + dir +
-                                 "/s.txt");
+  const auto ascii =
+      run_program(termes_cli + " render " + dir + "/r.txt --changes-from " + dir + "/s.txt");
   CHECK(ascii.status == 0);
   CHECK_THAT(ascii.out, Catch::StartsWith("1 change from"));
   CHECK_THAT(ascii.out, Catch::Contains("*"));
-  const auto svg = run_program(termes_cli + " render " + dir + "/r.txt --format svg --changes-from " +
-                               dir + "/s.txt");
+  const auto svg = run_program(termes_cli + " render " + dir +
+                               "/r.txt --format svg --changes-from " + dir + "/s.txt");
   CHECK(svg.status == 0);
   CHECK_THAT(svg.out, Catch::Contains("locations changed from"));
   // The isometric view outlines the changed location (1,1) in orange, and only it.
-  const auto iso = run_program(termes_cli + " render " + dir + "/r.txt --format iso --changes-from " +
-                               dir + "/s.txt");
+  const auto iso = run_program(termes_cli + " render " + dir +
+                               "/r.txt --format iso --changes-from " + dir + "/s.txt");
   CHECK(iso.status == 0);
   CHECK_THAT(iso.out, Catch::Contains("orange outline: locations changed from"));
   const std::size_t changed_cell = iso.out.find("data-cell=\"1,1\"");
@@ -68,8 +68,9 @@ TEST_CASE("termes repair --allow-remove: a removal is one change, listed as -> 0
   const auto raised = run_program(termes_cli + " repair " + dir + "/s.txt --changes raise");
   CHECK(raised.status == 0);
   CHECK_THAT(raised.err, Catch::Contains("2 changes"));
-  const auto run = run_program(termes_cli + " repair " + dir + "/s.txt --changes raise --allow-remove" +
-                               " --output " + dir + "/r.txt --map " + dir + "/r.json");
+  const auto run =
+      run_program(termes_cli + " repair " + dir + "/s.txt --changes raise --allow-remove" +
+                  " --output " + dir + "/r.txt --map " + dir + "/r.json");
   CHECK(run.status == 0);
   CHECK_THAT(run.err, Catch::Contains("1 change"));
   CHECK_THAT(run.err, Catch::Contains("(1,1): 3 -> 0"));
@@ -89,7 +90,8 @@ TEST_CASE("termes repair: buildable input, none within K, and --help", "[cli]") 
         termes::read_structure_file(dir + "/flat.txt"));
 
   write_file(dir + "/s.txt", tower);
-  const auto none = run_program(termes_cli + " repair " + dir + "/s.txt --max-changes 1 --keep 1,1");
+  const auto none =
+      run_program(termes_cli + " repair " + dir + "/s.txt --max-changes 1 --keep 1,1");
   CHECK(none.status == 10);
   CHECK(none.out.empty());
   const auto kept = run_program(termes_cli + " repair " + dir + "/s.txt --keep '(1,1)'");
@@ -121,7 +123,8 @@ TEST_CASE("termes repair: bad input exits 2 with a clear message", "[cli]") {
 
 TEST_CASE("termes repair: the time limit is honoured", "[cli]") {
   const std::string dir = temporary_directory();
-  const auto terrain = run_program(termes_cli + " generate terrain --size 150 --holes 0.1 --seed 2");
+  const auto terrain =
+      run_program(termes_cli + " generate terrain --size 150 --holes 0.1 --seed 2");
   REQUIRE(terrain.status == 0);
   write_file(dir + "/t.txt", terrain.out);
   const auto begin = std::chrono::steady_clock::now();

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
+#include <catch2/catch.hpp>
 
 #include "bfd/registry.hpp"
 #include "support/run_program.hpp"
@@ -23,7 +23,8 @@ using termes::testing::write_file;
 namespace {
 
 const std::string bench = TERMES_BINARY_DIR "/apps/termes-bench/termes-bench";
-const std::string header = "compiler,family,size,locations,bricks,run,seed,status,seconds,peak_rss_kb";
+const std::string header =
+    "compiler,family,size,locations,bricks,run,seed,status,seconds,peak_rss_kb";
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -52,9 +53,9 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& csv) {
 }
 
 bool is_whole_number(const std::string& text) {
-  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
-    return c >= '0' && c <= '9';
-  });
+  return !text.empty() &&
+         std::all_of(
+             text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
 std::string first_registered_compiler() {
@@ -67,8 +68,10 @@ TEST_CASE("termes-bench: a tiny ladder of every registered compiler runs end to 
   const std::string dir = temporary_directory();
   const std::size_t compilers = termes::builtin_compilers().compilers().size();
   REQUIRE(compilers > 0);
-  const auto run = run_program(bench + " --compiler all --family flat,random-buildable --sizes 3,6"
-                               " --runs 2 --time-limit 20 --fit-from 0 --csv " + dir + "/runs.csv");
+  const auto run = run_program(bench +
+                               " --compiler all --family flat,random-buildable --sizes 3,6"
+                               " --runs 2 --time-limit 20 --fit-from 0 --csv " +
+                               dir + "/runs.csv");
   INFO(run.err);
   REQUIRE(run.status == 0);
   CHECK(run.err.find('\r') == std::string::npos);  // no progress display when not a terminal
@@ -83,10 +86,10 @@ TEST_CASE("termes-bench: a tiny ladder of every registered compiler runs end to 
     CHECK((row[1] == "flat" || row[1] == "random-buildable"));
     CHECK((row[2] == "3" || row[2] == "6"));
     const std::uint64_t size = std::stoull(row[2]);
-    CHECK(row[3] == std::to_string(size * size));  // every cell is a location
+    CHECK(row[3] == std::to_string(size * size));   // every cell is a location
     if (row[1] == "flat") CHECK(row[4] == row[3]);  // height 1 everywhere
     CHECK((row[5] == "1" || row[5] == "2"));
-    CHECK(row[6] == row[5]);  // run k uses seed k (from --seed 1)
+    CHECK(row[6] == row[5]);                            // run k uses seed k (from --seed 1)
     CHECK((row[7] == "map" || row[7] == "undecided"));  // buildable: never unbuildable
     CHECK(std::stod(row[8]) >= 0);
     CHECK(std::stod(row[8]) < 20);
@@ -106,10 +109,12 @@ TEST_CASE("termes-bench: a tiny ladder of every registered compiler runs end to 
   CHECK_THAT(run.out, Catch::Contains("over 2 sizes (9 to 36 locations"));
 }
 
-TEST_CASE("termes-bench: without --csv the CSV is standard output and the summary goes to "
-          "standard error", "[bench]") {
-  const auto run = run_program(bench + " --compiler " + first_registered_compiler() +
-                               " --sizes 3 --runs 1");
+TEST_CASE(
+    "termes-bench: without --csv the CSV is standard output and the summary goes to "
+    "standard error",
+    "[bench]") {
+  const auto run =
+      run_program(bench + " --compiler " + first_registered_compiler() + " --sizes 3 --runs 1");
   REQUIRE(run.status == 0);
   const auto rows = csv_rows(run.out);
   REQUIRE(rows.size() == 1);
@@ -120,8 +125,10 @@ TEST_CASE("termes-bench: without --csv the CSV is standard output and the summar
 TEST_CASE("termes-bench: a run past the time limit is recorded as timeout and ends its series",
           "[bench]") {
   const std::string dir = temporary_directory();
-  const auto run = run_program(bench + " --with-test-compilers --compiler test-stall --sizes 3,6"
-                               " --runs 2 --time-limit 0.2 --csv " + dir + "/runs.csv");
+  const auto run = run_program(bench +
+                               " --with-test-compilers --compiler test-stall --sizes 3,6"
+                               " --runs 2 --time-limit 0.2 --csv " +
+                               dir + "/runs.csv");
   REQUIRE(run.status == 0);
   const auto rows = csv_rows(slurp(dir + "/runs.csv"));
   REQUIRE(rows.size() == 1);  // run 2 of size 3 and all of size 6 are skipped
@@ -135,7 +142,8 @@ TEST_CASE("termes-bench: a run past the time limit is recorded as timeout and en
   CHECK_THAT(run.out, Catch::Contains("1 timeout"));
 
   // --keep-going: every run is tried.
-  const auto every = run_program(bench + " --with-test-compilers --compiler test-stall --sizes 3,6"
+  const auto every = run_program(bench +
+                                 " --with-test-compilers --compiler test-stall --sizes 3,6"
                                  " --runs 2 --time-limit 0.1 --keep-going");
   REQUIRE(every.status == 0);
   const auto all_rows = csv_rows(every.out);
@@ -146,9 +154,9 @@ TEST_CASE("termes-bench: a run past the time limit is recorded as timeout and en
 
 TEST_CASE("termes-bench: a crashing run is recorded, noted, and the bench goes on", "[bench]") {
   const std::string dir = temporary_directory();
-  const auto run = run_program(bench + " --with-test-compilers --compiler test-crash," +
-                               first_registered_compiler() + " --sizes 3 --runs 1 --csv " + dir +
-                               "/runs.csv");
+  const auto run =
+      run_program(bench + " --with-test-compilers --compiler test-crash," +
+                  first_registered_compiler() + " --sizes 3 --runs 1 --csv " + dir + "/runs.csv");
   CHECK(run.status == 1);  // some run crashed; all are recorded
   const auto rows = csv_rows(slurp(dir + "/runs.csv"));
   REQUIRE(rows.size() == 2);
@@ -159,7 +167,8 @@ TEST_CASE("termes-bench: a crashing run is recorded, noted, and the bench goes o
   CHECK_THAT(run.err, Catch::Contains("test-crash flat size 3 run 1: crash (killed by signal 6"));
 
   // Out of memory under --memory-limit (a separate invocation: the limit applies to every run).
-  const auto hungry = run_program(bench + " --with-test-compilers --compiler test-memory"
+  const auto hungry = run_program(bench +
+                                  " --with-test-compilers --compiler test-memory"
                                   " --sizes 3 --runs 1 --memory-limit 256");
   CHECK(hungry.status == 1);
   const auto hungry_rows = csv_rows(hungry.out);
@@ -170,8 +179,7 @@ TEST_CASE("termes-bench: a crashing run is recorded, noted, and the bench goes o
 #endif
 }
 
-TEST_CASE("termes-bench: the shards of an experiment together hold every series once",
-          "[bench]") {
+TEST_CASE("termes-bench: the shards of an experiment together hold every series once", "[bench]") {
   const auto whole = run_program(bench + " --experiment fig4 --dry-run");
   REQUIRE(whole.status == 0);
   auto expected = lines(whole.out);
@@ -182,8 +190,8 @@ TEST_CASE("termes-bench: the shards of an experiment together hold every series 
   expected.erase(expected.begin());
   std::vector<std::string> from_shards;
   for (int shard = 1; shard <= 3; ++shard) {
-    const auto part = run_program(bench + " --experiment fig4 --dry-run --shard " +
-                                  std::to_string(shard) + "/3");
+    const auto part =
+        run_program(bench + " --experiment fig4 --dry-run --shard " + std::to_string(shard) + "/3");
     REQUIRE(part.status == 0);
     auto got = lines(part.out);
     got.erase(got.begin());
@@ -204,13 +212,15 @@ TEST_CASE("termes-bench --summarize: concatenated CSVs, the slope of a known pow
   const std::string dir = temporary_directory();
   // seconds = 1e-9 * locations^2 at 100, 1024 and 10000 locations: slope exactly 2; the timeout
   // at 99856 locations is left out of the fit.
-  write_file(dir + "/part1.csv", header + "\n"
-             "bfd0,flat,10,100,100,1,1,map,1e-05,2000\n"
-             "bfd0,flat,10,100,100,2,2,map,1e-05,2000\n"
-             "bfd0,flat,32,1024,1024,1,1,map,0.001048576,2100\n");
-  write_file(dir + "/part2.csv", header + "\n"
-             "bfd0,flat,100,10000,10000,1,1,map,0.1,2200\n"
-             "bfd0,flat,316,99856,99856,1,1,timeout,3.0,2300\n");
+  write_file(dir + "/part1.csv", header +
+                                     "\n"
+                                     "bfd0,flat,10,100,100,1,1,map,1e-05,2000\n"
+                                     "bfd0,flat,10,100,100,2,2,map,1e-05,2000\n"
+                                     "bfd0,flat,32,1024,1024,1,1,map,0.001048576,2100\n");
+  write_file(dir + "/part2.csv", header +
+                                     "\n"
+                                     "bfd0,flat,100,10000,10000,1,1,map,0.1,2200\n"
+                                     "bfd0,flat,316,99856,99856,1,1,timeout,3.0,2300\n");
   const std::string parts = " " + dir + "/part1.csv " + dir + "/part2.csv";
   const auto run = run_program(bench + " --fit-from 100 --summarize" + parts);
   INFO(run.err);

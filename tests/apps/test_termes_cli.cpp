@@ -31,7 +31,8 @@ TEST_CASE("usage errors exit 2 with a message", "[cli]") {
   CHECK_THAT(bad_family.err, Catch::Contains("bogus"));
   CHECK(run_program(termes_cli + " compile " + examples + "developers.txt --compiler nonexistent")
             .status == 2);
-  CHECK(run_program(termes_cli + " render " + examples + "developers.txt --format png").status == 2);
+  CHECK(run_program(termes_cli + " render " + examples + "developers.txt --format png").status ==
+        2);
 }
 
 TEST_CASE("termes validate: 0 for a valid map", "[cli]") {
@@ -63,8 +64,8 @@ TEST_CASE("malformed inputs exit 2 with FILE:LINE:COL", "[cli]") {
   CHECK_THAT(structure.err, Catch::StartsWith(dir + "/bad.txt:2:3: expected a height"));
 
   write_file(dir + "/bad.json", "{ \"format\": \"termes-map/1\",\n  \"edges\": [[0,0,0,9]]");
-  const auto map = run_program(termes_cli + " validate " + examples + "developers.txt " + dir +
-                               "/bad.json");
+  const auto map =
+      run_program(termes_cli + " validate " + examples + "developers.txt " + dir + "/bad.json");
   CHECK(map.status == 2);
   CHECK_THAT(map.err, Catch::StartsWith(dir + "/bad.json:2:"));
 
@@ -82,11 +83,11 @@ TEST_CASE("a map made for another structure is refused with exit 2", "[cli]") {
   CHECK_THAT(run.err, Catch::Contains("different structure: the height at (3,3)"));
 }
 
-TEST_CASE("termes generate writes structures that read back and --witness a valid map",
-          "[cli]") {
+TEST_CASE("termes generate writes structures that read back and --witness a valid map", "[cli]") {
   const std::string dir = temporary_directory();
-  const auto run = run_program(termes_cli + " generate random-buildable --size 12 --seed 4 --output " +
-                               dir + "/s.txt --witness " + dir + "/w.json");
+  const auto run =
+      run_program(termes_cli + " generate random-buildable --size 12 --seed 4 --output " + dir +
+                  "/s.txt --witness " + dir + "/w.json");
   REQUIRE(run.status == 0);
   const auto structure = termes::read_structure_file(dir + "/s.txt");
   CHECK(structure.location_count() == 144);
@@ -95,7 +96,8 @@ TEST_CASE("termes generate writes structures that read back and --witness a vali
   CHECK(rafts.status == 0);
   CHECK_THAT(rafts.out, Catch::Contains("# unbuildable: "));
   CHECK(run_program(termes_cli + " generate rafts --size 3").status == 2);
-  CHECK(run_program(termes_cli + " generate rafts --size 7 --witness " + dir + "/x.json").status == 2);
+  CHECK(run_program(termes_cli + " generate rafts --size 7 --witness " + dir + "/x.json").status ==
+        2);
 }
 
 TEST_CASE("termes render: ASCII and SVG, with a validation line for a map", "[cli]") {
@@ -113,13 +115,16 @@ TEST_CASE("termes render: ASCII and SVG, with a validation line for a map", "[cl
 }
 
 TEST_CASE("termes render --compiler draws where breadth-first disassembly got stuck", "[cli]") {
-  const auto run = run_program(termes_cli + " render " + examples + "developers.txt --compiler bfd-planar");
+  const auto run =
+      run_program(termes_cli + " render " + examples + "developers.txt --compiler bfd-planar");
   CHECK(run.status == 11);  // drawn, and the compiler was undecided
   // The picture README.md shows: the cells BFD could not remove are starred.
   CHECK(run.out ==
-        "1    1S   2*   2E\n\n1    1  | 3*   3\n         ---\n1    1    1  | 3\n\n2    1    1    2\n");
+        "1    1S   2*   2E\n\n1    1  | 3*   3\n         ---\n1    1    1  | 3\n\n2    1    1    "
+        "2\n");
   CHECK_THAT(run.err, Catch::Contains("bfd-planar: undecided"));
-  const auto exact = run_program(termes_cli + " render " + examples + "developers.txt --compiler exact");
+  const auto exact =
+      run_program(termes_cli + " render " + examples + "developers.txt --compiler exact");
   CHECK(exact.status == 0);
   CHECK_THAT(exact.err, Catch::Contains("validation: valid map"));
 }
@@ -164,8 +169,8 @@ TEST_CASE("hostile input: numbers, directories, long tokens, huge grids, missing
   const auto warned = run_program(termes_cli + " compile " + dir + "/wide.txt --time-limit 5");
   CHECK_THAT(warned.err, Catch::Contains("row 1 has 2 of 3000 columns; padded with holes"));
   // The output folder is checked before the work starts.
-  const auto missing = run_program(termes_cli + " compile " + developers +
-                                   " --output /nonexistent-folder/map.json");
+  const auto missing =
+      run_program(termes_cli + " compile " + developers + " --output /nonexistent-folder/map.json");
   CHECK(missing.status == 2);
   CHECK_THAT(missing.err, Catch::Contains("the folder '/nonexistent-folder' does not exist"));
   // An option the chosen compiler ignores is an error.
@@ -177,28 +182,36 @@ TEST_CASE("hostile input: numbers, directories, long tokens, huge grids, missing
   CHECK(run_program(termes_cli + " render " + developers + " --compiler exact --time-limit 5")
             .status == 0);
   CHECK_THAT(run_program(termes_cli + " --version").out, Catch::Contains("termes 0."));
-  CHECK(run_program(termes_cli + " validate " + developers + " " + examples + "developers.txt --quiet")
+  CHECK(run_program(termes_cli + " validate " + developers + " " + examples +
+                    "developers.txt --quiet")
             .status == 2);
 }
 
-TEST_CASE("termes generate terrain and termes compile --compiler sat with parameters and "
-          "statistics", "[cli][sat]") {
+TEST_CASE(
+    "termes generate terrain and termes compile --compiler sat with parameters and "
+    "statistics",
+    "[cli][sat]") {
   const std::string dir = temporary_directory();
-  const auto generated = run_program(termes_cli + " generate terrain --size 20 --holes 0.1 "
-                                                  "--seed 5 --exits 2 --output " + dir + "/t.txt");
+  const auto generated = run_program(termes_cli +
+                                     " generate terrain --size 20 --holes 0.1 "
+                                     "--seed 5 --exits 2 --output " +
+                                     dir + "/t.txt");
   REQUIRE(generated.status == 0);
   const termes::Structure s = termes::read_structure_file(dir + "/t.txt");
   CHECK(s.exits().size() == 2);
-  const auto compiled = run_program(termes_cli + " compile " + dir + "/t.txt --compiler sat "
-                                                 "--set phases=none --set implied=both-ways "
-                                                 "--statistics --output " + dir + "/m.json");
+  const auto compiled = run_program(termes_cli + " compile " + dir +
+                                    "/t.txt --compiler sat "
+                                    "--set phases=none --set implied=both-ways "
+                                    "--statistics --output " +
+                                    dir + "/m.json");
   CHECK((compiled.status == 0 || compiled.status == 10));
   CHECK_THAT(compiled.err, Catch::Contains("sat: "));
   CHECK_THAT(compiled.err, Catch::Contains("clauses: "));
   CHECK_THAT(compiled.err, Catch::Contains("peak_rss_kb: "));
   if (compiled.status == 0)
     CHECK(run_program(termes_cli + " validate " + dir + "/t.txt " + dir + "/m.json").status == 0);
-  const auto unknown = run_program(termes_cli + " compile " + dir + "/t.txt --compiler sat --set x=1");
+  const auto unknown =
+      run_program(termes_cli + " compile " + dir + "/t.txt --compiler sat --set x=1");
   CHECK(unknown.status == 2);
   CHECK_THAT(unknown.err, Catch::Contains("no parameter 'x'"));
   const auto malformed = run_program(termes_cli + " compile " + dir + "/t.txt --set novalue");
@@ -209,8 +222,10 @@ TEST_CASE("termes generate terrain and termes compile --compiler sat with parame
   CHECK(run_program(termes_cli + " generate terrain --size 20 --holes 0.9").status == 2);
 }
 
-TEST_CASE("termes compile: an unbuildable structure without a certificate names the conflicting "
-          "locations", "[cli][sat]") {
+TEST_CASE(
+    "termes compile: an unbuildable structure without a certificate names the conflicting "
+    "locations",
+    "[cli][sat]") {
   const std::string dir = temporary_directory();
   // A bay: the raised block can only be entered and left through its two-cell ramp.
   write_file(dir + "/bay.txt",
@@ -241,8 +256,10 @@ TEST_CASE("a very large SVG is announced before it is drawn", "[cli][robustness]
     const auto run = run_program(termes_cli + " render " + structure + " --format svg --output " +
                                  dir + "/out.svg");
     CHECK(run.status == 0);
-    if (size == 400) CHECK_THAT(run.err, Catch::Contains("warning: the SVG of 400 x 400 cells will be about"));
-    else CHECK(run.err.empty());
+    if (size == 400)
+      CHECK_THAT(run.err, Catch::Contains("warning: the SVG of 400 x 400 cells will be about"));
+    else
+      CHECK(run.err.empty());
     const auto quiet = run_program(termes_cli + " render " + structure +
                                    " --format svg --quiet --output " + dir + "/out.svg");
     CHECK(quiet.err.empty());
@@ -259,8 +276,8 @@ TEST_CASE("compile and render say how fast robots would build along the map, and
   CHECK_THAT(compiled.err, Catch::Contains("; optimised (J "));
   CHECK_THAT(compiled.err, Catch::Contains(" steps (per brick: "));
   CHECK(run_program(termes_cli + " compile " + developers + " --quiet").err.empty());
-  const auto rendered = run_program(termes_cli + " render " + developers + " " + examples +
-                                    "developers-map.json");
+  const auto rendered =
+      run_program(termes_cli + " render " + developers + " " + examples + "developers-map.json");
   CHECK(rendered.status == 0);
   CHECK_THAT(rendered.err, Catch::Contains("construction (5 robots): uniform: "));
   // --objective: exact's choice among maps; the first map found with any; refused elsewhere.

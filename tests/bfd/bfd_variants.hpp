@@ -13,8 +13,8 @@
 #include "bfd/planar.hpp"
 #include "bfd/registry.hpp"
 #include "bfd/spanning_tree_bfd.hpp"
-#include "termes/model/random.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/random.hpp"
 #include "termes/model/validator.hpp"
 
 namespace termes::bfd::testing {
@@ -90,7 +90,7 @@ inline CompileResult compile_with_every_bfd(const Structure& s,
 // Random heights 1..max_height, each cell a hole with probability holes_percent / 100, a random
 // start and 1..max_exits random exits among the locations.
 inline Structure random_structure(Random& random, std::uint32_t rows, std::uint32_t cols,
-                           Height max_height, unsigned holes_percent, unsigned max_exits) {
+                                  Height max_height, unsigned holes_percent, unsigned max_exits) {
   for (;;) {
     Structure s(rows, cols);
     std::vector<Index> locations;

@@ -13,16 +13,17 @@ using namespace termes::bfd;
 using namespace termes::bfd::testing;
 using termes::testing::parse;
 
-TEST_CASE("planar and spanning-tree tests agree with breadth-first connectivity on random "
-          "removals",
-          "[bfd][planar]") {
+TEST_CASE(
+    "planar and spanning-tree tests agree with breadth-first connectivity on random "
+    "removals",
+    "[bfd][planar]") {
   Random random(77);
   std::uint64_t comparisons = 0, cut_vertices = 0;
   for (int structure_number = 0; structure_number < 400; ++structure_number) {
-    const Structure s = random_structure(
-        random, static_cast<std::uint32_t>(random.between(2, 14)),
-        static_cast<std::uint32_t>(random.between(2, 14)),
-        static_cast<Height>(random.between(2, 4)), static_cast<unsigned>(random.below(30)), 1);
+    const Structure s = random_structure(random, static_cast<std::uint32_t>(random.between(2, 14)),
+                                         static_cast<std::uint32_t>(random.between(2, 14)),
+                                         static_cast<Height>(random.between(2, 4)),
+                                         static_cast<unsigned>(random.below(30)), 1);
     // Start from the start's component: the tests assume a connected unremoved part.
     DisassemblyState state(s);
     for (const Index v : unreachable_from_start(state)) state.remove(v);
@@ -38,8 +39,9 @@ TEST_CASE("planar and spanning-tree tests agree with breadth-first connectivity 
       const Index v = static_cast<Index>(random.below(s.cell_count()));
       if (!state.is_unremoved_location(v) || v == s.start()) continue;
       const bool expected = reference.keeps_connected(neighbourhood(state, v));
-      INFO("structure:\n" << format_structure(s) << "asking about " << format_cell(s, v)
-                          << " after " << state.removed_count() << " removals");
+      INFO("structure:\n"
+           << format_structure(s) << "asking about " << format_cell(s, v) << " after "
+           << state.removed_count() << " removals");
       REQUIRE(planar.keeps_connected(neighbourhood(state, v)) == expected);
       REQUIRE(tree.keeps_connected(neighbourhood(state, v)) == expected);
       ++comparisons;

@@ -108,8 +108,9 @@ TEST_CASE("walkthrough: 3 x 3 where Alg. 1 does not retry, but putting back woul
   CHECK(result.highlighted == std::vector<Index>{0, 3, 4, 6, 7});
   CHECK(contains(result.reason, "stuck after removing 4 of 9 locations"));
   CHECK(contains(result.reason, "(0,0): the start goes last (4 other locations left)"));
-  CHECK(contains(result.reason, "(1,1): removable now, but not tried again (when last tried: "
-                                "between two unvisited neighbours)"));
+  CHECK(contains(result.reason,
+                 "(1,1): removable now, but not tried again (when last tried: "
+                 "between two unvisited neighbours)"));
   CHECK(contains(result.reason, "(2,1): would disconnect the unvisited part"));
   CHECK(contains(result.reason, "BFD is incomplete"));
 
@@ -167,8 +168,9 @@ TEST_CASE("docs/examples/developers.txt: buildable, and Alg. 1 gets stuck", "[bf
   CHECK(result.highlighted == cells(s, {{0, 1}, {0, 2}, {1, 2}}));
   CHECK(contains(result.reason, "(0,1): the start goes last (2 other locations left)"));
   CHECK(contains(result.reason, "(0,2): would disconnect the unvisited part"));
-  CHECK(contains(result.reason, "(1,2): removable now, but not tried again (when last tried: "
-                                "between two unvisited neighbours)"));
+  CHECK(contains(result.reason,
+                 "(1,2): removable now, but not tried again (when last tried: "
+                 "between two unvisited neighbours)"));
   const Run patient = disassemble_with_every_test(s, RetryPolicy::after_every_removal);
   REQUIRE(patient.end == DisassemblyEnd::complete);
   CHECK(validate_map(s, map_from_removal_order(s, patient.order)).valid());
@@ -196,8 +198,8 @@ TEST_CASE("an exit between two locations cannot be removed (Property 2)", "[bfd]
   CHECK(result.status == CompileStatus::undecided);
   CHECK(result.statistics.nodes == 0);
   CHECK(result.highlighted == std::vector<Index>{0, 1, 2});
-  CHECK(contains(result.reason,
-                 "(0,1): between two unvisited neighbours (west (0,0), east (0,2))"));
+  CHECK(
+      contains(result.reason, "(0,1): between two unvisited neighbours (west (0,0), east (0,2))"));
 }
 
 TEST_CASE("an exit next to a removed exit cannot be removed (it would get an outgoing edge)",
@@ -205,10 +207,11 @@ TEST_CASE("an exit next to a removed exit cannot be removed (it would get an out
   const Structure s = parse("1S 1 1E\n1 1 1E\n");
   const CompileResult result = compile_with_every_bfd(s);
   CHECK(result.status == CompileStatus::undecided);
-  CHECK(contains(result.reason, "(1,2): an exit must be removed before its neighbours (already "
-                                "removed: north (0,2))"));
   CHECK(contains(result.reason,
-                 "(1,1): between two unvisited neighbours (west (1,0), east (1,2))"));
+                 "(1,2): an exit must be removed before its neighbours (already "
+                 "removed: north (0,2))"));
+  CHECK(
+      contains(result.reason, "(1,1): between two unvisited neighbours (west (1,0), east (1,2))"));
 }
 
 TEST_CASE("a disconnected traversable graph stops disassembly before it starts", "[bfd]") {

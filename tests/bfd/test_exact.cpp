@@ -41,7 +41,9 @@ bfd::RemovalSearchOutcome search(const Structure& s, const bfd::RemovalSearchOpt
 }
 
 // Whether the search may run at all: it needs connected exits-first disassembly (certificates).
-bool search_applies(const Structure& s) { return !check_exits(s) && !check_biconnected(s) && !check_connected(s); }
+bool search_applies(const Structure& s) {
+  return !check_exits(s) && !check_biconnected(s) && !check_connected(s);
+}
 
 // The verdicts of exact (with the given objective), sat and both CSP compilers against the
 // brute-force oracle, and the removal-order search's where it applies. The objective changes
@@ -54,9 +56,8 @@ std::string check_against_oracle(const Structure& s,
   CompileOptions exact_options;
   if (objective == ExactObjective::any) exact_options.parameters["objective"] = "any";
   for (const char* name : {"exact", "sat", "edge-csp", "location-csp"}) {
-    const CompileResult r = run_compiler(compiler(name), s,
-                                         std::string_view(name) == "exact" ? exact_options
-                                                                           : CompileOptions{});
+    const CompileResult r = run_compiler(
+        compiler(name), s, std::string_view(name) == "exact" ? exact_options : CompileOptions{});
     if (r.status != expected)
       return fmt::format("{} says {}, the oracle {}, for\n{}", name, to_string(r.status),
                          to_string(expected), format_structure(s));
@@ -85,9 +86,9 @@ TEST_CASE("exact is registered first, complete, and the default", "[exact]") {
 
 TEST_CASE("exact compiles the buildable structures on which Alg. 1 gets stuck", "[exact]") {
   // The README example, fact 1 of docs/compilers.md and the smallest found by the completeness study (9 locations).
-  for (const char* text : {"1 1S 2 2E\n1 1 3 3\n1 1 1 3\n2 1 1 2\n",
-                           "1S 1 1 1 1\n2 1 1 1 1\n3 3 1 2 1\n3 3 3 3 1E\n",
-                           "1E 2S 1\n2 3 1\n1 1 1\n"}) {
+  for (const char* text :
+       {"1 1S 2 2E\n1 1 3 3\n1 1 1 3\n2 1 1 2\n", "1S 1 1 1 1\n2 1 1 1 1\n3 3 1 2 1\n3 3 3 3 1E\n",
+        "1E 2S 1\n2 3 1\n1 1 1\n"}) {
     const Structure s = parse_structure(text, "test");
     REQUIRE(run_compiler(compiler("bfd-planar"), s).status == CompileStatus::undecided);
     const CompileResult r = run_compiler(compiler("exact"), s);
@@ -108,15 +109,15 @@ TEST_CASE("the farthest-first greedy removes every exit before anything else", "
   // Found by `completeness-study --class exits5`: the exit at (1,0) is the nearest location to
   // the start's side of the structure; ordered by distance alone it waited, its neighbours were
   // removed first, and the greedy got stuck (42% of that class's buildable structures).
-  const Structure s = parse_structure(".  .  .  .  3E\n"
-                                      "3E .  2  3  3\n"
-                                      "3  .  3  .  3S\n"
-                                      "2  1  2  .  3\n"
-                                      ".  2  3  3  3E\n",
-                                      "test");
+  const Structure s = parse_structure(
+      ".  .  .  .  3E\n"
+      "3E .  2  3  3\n"
+      "3  .  3  .  3S\n"
+      "2  1  2  .  3\n"
+      ".  2  3  3  3E\n",
+      "test");
   REQUIRE(brute_force_map(s).has_value());
-  const CompileResult r =
-      bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::farthest_from_start);
+  const CompileResult r = bfd::greedy_disassembly(s, {}, bfd::GreedyPolicy::farthest_from_start);
   REQUIRE(r.status == CompileStatus::map);
   CHECK(validate_map(s, *r.map).valid());
 }
@@ -176,16 +177,19 @@ TEST_CASE("exact's default objective returns the candidate map estimated to buil
   CHECK(estimate(*chosen.map) < estimate(*first.map));
 }
 
-TEST_CASE("where both greedy phases get stuck, exact's default objective compares the CSP "
-          "compilers' maps with the solver's", "[exact]") {
+TEST_CASE(
+    "where both greedy phases get stuck, exact's default objective compares the CSP "
+    "compilers' maps with the solver's",
+    "[exact]") {
   // A buildable 4 x 4 structure on which neither Alg. 1 nor the farthest-first greedy finds a
   // map (the first of random_structure(Random(7), 4, 4, ...) with that property): the solver's
   // map then comes from exact's last phase.
-  const Structure stuck = parse_structure("2E 1  2  2\n"
-                                          "3  3  2  3\n"
-                                          "3  1S 3  2\n"
-                                          "2  2  1  1\n",
-                                          "test");
+  const Structure stuck = parse_structure(
+      "2E 1  2  2\n"
+      "3  3  2  3\n"
+      "3  1S 3  2\n"
+      "2  2  1  1\n",
+      "test");
   REQUIRE(brute_force_map(stuck));
   REQUIRE_FALSE(bfd::greedy_disassembly(stuck, {}, bfd::GreedyPolicy::breadth_first).map);
   REQUIRE_FALSE(bfd::greedy_disassembly(stuck, {}, bfd::GreedyPolicy::farthest_from_start).map);
@@ -204,8 +208,10 @@ TEST_CASE("where both greedy phases get stuck, exact's default objective compare
 // The exhaustive class of the CSP compilers' tests (tests/termes/test_csp_compilers.cpp): every
 // 3x3 grid with heights 1..3, the start at (0,0) and a single exit anywhere else, plus the start
 // on a side or in the centre with the corner exits that can be buildable (216,513 structures).
-TEST_CASE("exact agrees with the oracle and both CSP compilers on every 3x3 with heights 1..3 "
-          "of the CSP compilers' exhaustive class", "[exact][exhaustive]") {
+TEST_CASE(
+    "exact agrees with the oracle and both CSP compilers on every 3x3 with heights 1..3 "
+    "of the CSP compilers' exhaustive class",
+    "[exact][exhaustive]") {
   const std::vector<std::pair<Cell, std::vector<Cell>>> classes{
       {{0, 0}, {{0, 1}, {0, 2}, {1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {2, 2}}},
       {{0, 1}, {{0, 0}, {2, 0}}},
@@ -230,8 +236,10 @@ TEST_CASE("exact agrees with the oracle and both CSP compilers on every 3x3 with
   CHECK(searched > 1000);  // the search itself was exercised, not only Alg. 1 and certificates
 }
 
-TEST_CASE("exact agrees with the oracle and both CSP compilers on random small structures with "
-          "holes and several exits", "[exact]") {
+TEST_CASE(
+    "exact agrees with the oracle and both CSP compilers on random small structures with "
+    "holes and several exits",
+    "[exact]") {
   Random random(99);
   for (int round = 0; round < 2500; ++round) {
     const auto rows = static_cast<std::uint32_t>(random.between(2, 4));
@@ -242,8 +250,10 @@ TEST_CASE("exact agrees with the oracle and both CSP compilers on random small s
   }
 }
 
-TEST_CASE("exact agrees with the oracle and both CSP compilers on structures with two or three "
-          "exits, and the greedy phase's maps are valid", "[exact][exits]") {
+TEST_CASE(
+    "exact agrees with the oracle and both CSP compilers on structures with two or three "
+    "exits, and the greedy phase's maps are valid",
+    "[exact][exits]") {
   Random random(2026);
   int buildable = 0, greedy_maps = 0;
   for (int round = 0; round < 4000; ++round) {
@@ -319,8 +329,8 @@ TEST_CASE("exact stops at limits with undecided and says where", "[exact]") {
   for (std::uint32_t r = 0; r < 30; ++r) {
     for (std::uint32_t c = 0; c < 30; ++c) {
       const int h = r >= 26 && r <= 28 && c >= 12 && c <= 14 ? 4
-                    : r == 25 && (c == 12 || c == 13)         ? 3
-                                                              : 2;
+                    : r == 25 && (c == 12 || c == 13)        ? 3
+                                                             : 2;
       text += fmt::format("{}{} ", h, r == 0 && c == 0 ? "S" : r == 29 && c == 29 ? "E" : "");
     }
     text += '\n';

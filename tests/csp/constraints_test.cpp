@@ -15,16 +15,20 @@ namespace {
 // taken. It rejects a queen attacking an earlier one, and undoes its bookkeeping on backtrack.
 class QueensNoAttack final : public csp::PartialConstraint {
  public:
-  explicit QueensNoAttack(const std::vector<csp::Variable>& rows, std::shared_ptr<csp_test::PartialCallLog> log)
-      : PartialConstraint("no-attack", rows), n_(static_cast<int>(rows.size())),
-        column_(n_, 0), diagonal_(2 * n_, 0), anti_diagonal_(2 * n_, 0), log_(std::move(log)) {}
+  explicit QueensNoAttack(const std::vector<csp::Variable>& rows,
+                          std::shared_ptr<csp_test::PartialCallLog> log)
+      : PartialConstraint("no-attack", rows),
+        n_(static_cast<int>(rows.size())),
+        column_(n_, 0),
+        diagonal_(2 * n_, 0),
+        anti_diagonal_(2 * n_, 0),
+        log_(std::move(log)) {}
 
   bool on_assign(const csp::DomainView& domains, csp::Variable x, csp::Value v) override {
     const int row = static_cast<int>(x.index);
-    const bool free = column_[v] == 0 && diagonal_[row + v] == 0 && anti_diagonal_[row - v + n_] == 0;
-    if (free) {
-      mark(row, v, +1);
-    }
+    const bool free =
+        column_[v] == 0 && diagonal_[row + v] == 0 && anti_diagonal_[row - v + n_] == 0;
+    if (free) mark(row, v, +1);
     log_->on_assign(domains, x, v, free);
     return free;
   }
@@ -61,16 +65,13 @@ class DiagonalPropagator final : public csp::Propagator {
   csp::PropagationStatus propagate(csp::Pruner& pruner) override {
     const auto rows = scope();
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (!pruner.domains().is_fixed(rows[i])) {
-        continue;
-      }
+      if (!pruner.domains().is_fixed(rows[i])) continue;
       const csp::Value column = pruner.domains().value(rows[i]);
       for (std::size_t j = 0; j < rows.size(); ++j) {
         const auto distance = static_cast<csp::Value>(j > i ? j - i : i - j);
         if (j != i && !(pruner.remove(rows[j], column + distance) &&
-                        pruner.remove(rows[j], column - distance))) {
+                        pruner.remove(rows[j], column - distance)))
           return csp::PropagationStatus::failed;
-        }
       }
     }
     return csp::PropagationStatus::not_fixpoint;
@@ -97,9 +98,7 @@ TEST_CASE("a partial constraint alone solves N-Queens and is undone on backtrack
     }
     // Some calls were rejected (never undone), the others undone one by one.
     CHECK(log->undo_calls <= log->assign_calls);
-    if (n >= 4) {
-      CHECK(log->undo_calls < log->assign_calls);
-    }
+    if (n >= 4) CHECK(log->undo_calls < log->assign_calls);
   }
 }
 
@@ -141,9 +140,8 @@ TEST_CASE("global constraints are checked on complete assignments only", "[csp][
   bool saw_partial_assignment = false;
   model.add_global("first queen left of last", [&](const csp::DomainView& domains) {
     ++calls;
-    for (std::uint32_t var = 0; var < domains.variable_count(); ++var) {
+    for (std::uint32_t var = 0; var < domains.variable_count(); ++var)
       saw_partial_assignment |= !domains.is_fixed(csp::Variable{var});
-    }
     return domains.value(csp::Variable{0}) < domains.value(csp::Variable{5});
   });
   const csp::SolveResult result = csp::count_solutions(model);
@@ -161,11 +159,9 @@ TEST_CASE("a custom propagator prunes through the engine and is undone", "[csp][
     for (int n = 1; n <= 8; ++n) {
       csp::Model model;
       const auto rows = model.add_variables("q", static_cast<std::size_t>(n), 0, n - 1);
-      for (std::size_t i = 0; i < rows.size(); ++i) {
-        for (std::size_t j = i + 1; j < rows.size(); ++j) {
+      for (std::size_t i = 0; i < rows.size(); ++i)
+        for (std::size_t j = i + 1; j < rows.size(); ++j)
           model.add_binary(rows[i], rows[j], [](csp::Value a, csp::Value b) { return a != b; });
-        }
-      }
       model.add_propagator(std::make_unique<DiagonalPropagator>(rows, wake));
       csp::Solver solver(model);
       for (const csp_test::Configuration& configuration : csp_test::all_configurations(false)) {
@@ -202,7 +198,8 @@ TEST_CASE("domains of more than 64 values use several words", "[csp][binary]") {
   model.add_binary(x, y, [](csp::Value a, csp::Value b) { return b == a + 130; });
   for (const csp_test::Configuration& configuration : csp_test::all_configurations(true)) {
     INFO(configuration.describe());
-    const std::vector<csp::Solution> found = csp_test::sorted_solutions(model, configuration.options());
+    const std::vector<csp::Solution> found =
+        csp_test::sorted_solutions(model, configuration.options());
     REQUIRE(found.size() == 70);
     CHECK(found.front() == csp::Solution{0, 130});
     CHECK(found.back() == csp::Solution{69, 199});
@@ -215,12 +212,15 @@ TEST_CASE("pairs too large for support tables fall back to the predicates", "[cs
   const csp::Variable x = model.add_variable("x", 0, 399);
   const csp::Variable y = model.add_variable("y", 0, 399);
   const csp::Variable z = model.add_variable("z", 0, 399);
-  model.add_binary(x, y, [](csp::Value a, csp::Value b) { return a + b == 399; });
+  model.add_binary(
+      x, y, [](csp::Value a, csp::Value b) { return a + b == 399; });
   model.add_binary(y, z, [](csp::Value a, csp::Value b) { return a == b && a % 100 == 0; });
   for (const csp_test::Configuration& configuration : csp_test::all_configurations(false)) {
     INFO(configuration.describe());
-    const std::vector<csp::Solution> found = csp_test::sorted_solutions(model, configuration.options());
-    CHECK(found == std::vector<csp::Solution>{{99, 300, 300}, {199, 200, 200}, {299, 100, 100}, {399, 0, 0}});
+    const std::vector<csp::Solution> found =
+        csp_test::sorted_solutions(model, configuration.options());
+    CHECK(found == std::vector<csp::Solution>{
+                       {99, 300, 300}, {199, 200, 200}, {299, 100, 100}, {399, 0, 0}});
   }
 }
 
@@ -242,11 +242,13 @@ TEST_CASE("an empty or contradictory model", "[csp][binary]") {
 
 TEST_CASE("declaration errors are reported with the name of what is wrong", "[csp][errors]") {
   csp::Model model;
-  CHECK_THROWS_WITH(model.add_variable("x", 3, 2), Catch::Contains("'x'") && Catch::Contains("empty"));
+  CHECK_THROWS_WITH(model.add_variable("x", 3, 2),
+                    Catch::Contains("'x'") && Catch::Contains("empty"));
   CHECK_THROWS_AS(model.add_variable("e", std::vector<csp::Value>{}), std::invalid_argument);
   CHECK_THROWS_WITH(model.add_variable("wide", 0, 1 << 25), Catch::Contains("'wide'"));
   const csp::Variable a = model.add_variable("a", 0, 1);
-  CHECK_THROWS_WITH(model.add_binary(a, csp::Variable{7}, [](csp::Value, csp::Value) { return true; }, "c1"),
+  CHECK_THROWS_WITH(model.add_binary(
+                        a, csp::Variable{7}, [](csp::Value, csp::Value) { return true; }, "c1"),
                     Catch::Contains("variable index 7") && Catch::Contains("'c1'"));
   CHECK_THROWS_AS(model.add_binary(a, a, csp::BinaryPredicate{}), std::invalid_argument);
   CHECK_THROWS_AS(model.add_global("g", csp::GlobalCheck{}), std::invalid_argument);
@@ -257,7 +259,8 @@ TEST_CASE("declaration errors are reported with the name of what is wrong", "[cs
   CHECK_THROWS_WITH(csp::find_first(model, custom), Catch::Contains("custom_variable_ordering"));
   csp::SolveOptions custom_values;
   custom_values.value_order = csp::ValueOrder::custom;
-  CHECK_THROWS_WITH(csp::find_first(model, custom_values), Catch::Contains("custom_value_ordering"));
+  CHECK_THROWS_WITH(csp::find_first(model, custom_values),
+                    Catch::Contains("custom_value_ordering"));
 }
 
 namespace {
@@ -272,12 +275,8 @@ class SelfWakingPropagator final : public csp::Propagator {
 
   csp::PropagationStatus propagate(csp::Pruner& pruner) override {
     ++runs;
-    if (!pruner.remove(scope()[0], 0)) {
-      return csp::PropagationStatus::failed;
-    }
-    while (const std::optional<csp::Variable> x = pruner.next_fixed()) {
-      fixed.push_back(x->index);
-    }
+    if (!pruner.remove(scope()[0], 0)) return csp::PropagationStatus::failed;
+    while (const std::optional<csp::Variable> x = pruner.next_fixed()) fixed.push_back(x->index);
     return status_;
   }
 
@@ -296,8 +295,8 @@ TEST_CASE("a propagator at its fixpoint is not woken by its own removals", "[csp
     csp::Model model;
     const csp::Variable x = model.add_variable("x", 0, 2);
     const csp::Variable y = model.add_variable("y", 0, 2);
-    auto& propagator = static_cast<SelfWakingPropagator&>(model.add_propagator(
-        std::make_unique<SelfWakingPropagator>(std::vector{x, y}, status)));
+    auto& propagator = static_cast<SelfWakingPropagator&>(
+        model.add_propagator(std::make_unique<SelfWakingPropagator>(std::vector{x, y}, status)));
     csp::SolveOptions root_only;
     root_only.limits.nodes = 1;
     const csp::SolveResult result = csp::Solver(model).solve(root_only);

@@ -17,9 +17,8 @@ csp::Model make_chain() {
   csp::Model model;
   const std::vector<csp::Variable> x = model.add_variables("x", chain_length, 0, 2);
   model.add_binary(x[0], x[0], [](csp::Value a, csp::Value) { return a == 0; });
-  for (std::uint32_t i = 0; i + 1 < chain_length; ++i) {
+  for (std::uint32_t i = 0; i + 1 < chain_length; ++i)
     model.add_binary(x[i], x[i + 1], [](csp::Value a, csp::Value b) { return a != b; });
-  }
   return model;
 }
 
@@ -28,9 +27,7 @@ void check_chain_solution(const csp::SolveResult& result) {
   const csp::Solution& s = result.solutions[0];
   CHECK(s[0] == 0);
   std::uint32_t violations = 0;
-  for (std::uint32_t i = 0; i + 1 < chain_length; ++i) {
-    violations += s[i] == s[i + 1] ? 1 : 0;
-  }
+  for (std::uint32_t i = 0; i + 1 < chain_length; ++i) violations += s[i] == s[i + 1] ? 1 : 0;
   CHECK(violations == 0);
 }
 
@@ -64,12 +61,11 @@ TEST_CASE("a propagation cascade through 10^6 variables is undone on backtrack",
   // must see every domain restored, fixes the chain to 1 and succeeds.
   csp::Model model;
   const std::vector<csp::Variable> x = model.add_variables("x", chain_length, 0, 1);
-  for (std::uint32_t i = 0; i + 1 < chain_length; ++i) {
-    model.add_binary(x[i], x[i + 1], [](csp::Value a, csp::Value b) { return a == b; });
-  }
-  model.add_global("last is 1", [&x](const csp::DomainView& domains) {
-    return domains.value(x.back()) == 1;
-  });
+  for (std::uint32_t i = 0; i + 1 < chain_length; ++i)
+    model.add_binary(
+        x[i], x[i + 1], [](csp::Value a, csp::Value b) { return a == b; });
+  model.add_global("last is 1",
+                   [&x](const csp::DomainView& domains) { return domains.value(x.back()) == 1; });
   csp::SolveOptions options;
   options.variable_order = csp::VariableOrder::input;
   const csp::SolveResult result = csp::find_all(model, options);

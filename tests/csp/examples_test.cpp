@@ -50,16 +50,11 @@ TEST_CASE("sudoku: the bundled puzzles have unique solutions", "[csp][examples]"
       const csp::SolveResult result = csp::find_all(model, options);
       REQUIRE(result.statistics.solutions == 1);
       const csp::Solution& cells = result.solutions[0];
-      for (std::size_t cell = 0; cell < 81; ++cell) {
-        if (grid[cell] != 0) {
-          CHECK(cells[cell] == grid[cell]);
-        }
-      }
+      for (std::size_t cell = 0; cell < 81; ++cell)
+        if (grid[cell] != 0) CHECK(cells[cell] == grid[cell]);
       if (name == "wikipedia") {
         std::string digits;
-        for (const csp::Value v : cells) {
-          digits += static_cast<char>('0' + v);
-        }
+        for (const csp::Value v : cells) digits += static_cast<char>('0' + v);
         CHECK(digits == wikipedia_solution);
       }
     }

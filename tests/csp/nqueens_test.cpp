@@ -20,9 +20,8 @@ TEST_CASE("N-Queens counts for N=4..10 in every propagation, ordering and branch
       // point whose alternatives after the first are backtracks.
       const std::uint64_t leaves = result.statistics.failures + result.statistics.solutions;
       CHECK(result.statistics.backtracks + 1 == leaves);
-      if (configuration.branching == csp::Branching::binary) {
+      if (configuration.branching == csp::Branching::binary)
         CHECK(result.statistics.nodes == 2 * leaves - 1);
-      }
     }
   }
 }
@@ -36,9 +35,9 @@ TEST_CASE("N-Queens with the Gecode-like configuration reproduces Gecode 6.2's c
     std::uint64_t nodes;
     std::uint64_t failures;
   };
-  const GecodeCounts gecode[] = {{1, 1, 0},       {2, 3, 2},        {3, 5, 3},
-                                 {4, 11, 4},      {5, 27, 4},       {6, 79, 36},
-                                 {7, 215, 68},    {8, 767, 292},    {9, 2955, 1126},
+  const GecodeCounts gecode[] = {{1, 1, 0},         {2, 3, 2},           {3, 5, 3},
+                                 {4, 11, 4},        {5, 27, 4},          {6, 79, 36},
+                                 {7, 215, 68},      {8, 767, 292},       {9, 2955, 1126},
                                  {10, 11431, 4992}, {12, 232163, 101882}};
   csp::SolveOptions options;  // the defaults are the Gecode-like configuration
   REQUIRE(options.propagation == csp::Propagation::forward_checking);

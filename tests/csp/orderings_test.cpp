@@ -38,32 +38,24 @@ class HighestIndexFirst final : public csp::VariableOrdering {
  public:
   void start(const csp::DomainView& domains) override {
     sizes_.clear();
-    for (std::uint32_t var = 0; var < domains.variable_count(); ++var) {
+    for (std::uint32_t var = 0; var < domains.variable_count(); ++var)
       sizes_.push_back(domains.size(csp::Variable{var}));
-    }
     cursor_ = static_cast<std::int64_t>(sizes_.size()) - 1;
   }
-  void domain_size_changed(const csp::DomainView& domains, csp::Variable x,
-                           std::uint32_t old_size, std::uint32_t new_size) override {
+  void domain_size_changed(const csp::DomainView& domains, csp::Variable x, std::uint32_t old_size,
+                           std::uint32_t new_size) override {
     ++events;
     if (sizes_[x.index] != old_size || domains.size(x) != new_size || old_size == new_size ||
-        new_size == 0 || old_size == 0) {
+        new_size == 0 || old_size == 0)
       contract_broken = true;
-    }
     sizes_[x.index] = new_size;
-    if (old_size < 2 && new_size >= 2 && x.index > cursor_) {
-      cursor_ = x.index;
-    }
+    if (old_size < 2 && new_size >= 2 && x.index > cursor_) cursor_ = x.index;
   }
   csp::Variable select(const csp::DomainView& domains) override {
-    for (std::uint32_t var = 0; var < sizes_.size(); ++var) {
-      if (sizes_[var] != domains.size(csp::Variable{var})) {
+    for (std::uint32_t var = 0; var < sizes_.size(); ++var)
+      if (sizes_[var] != domains.size(csp::Variable{var}))
         contract_broken = true;  // our mirror disagrees (wipe-outs are never seen here)
-      }
-    }
-    while (sizes_[static_cast<std::size_t>(cursor_)] < 2) {
-      --cursor_;
-    }
+    while (sizes_[static_cast<std::size_t>(cursor_)] < 2) --cursor_;
     return csp::Variable{static_cast<std::uint32_t>(cursor_)};
   }
 
@@ -105,17 +97,16 @@ TEST_CASE("dom/deg minimises size/degree exactly, lowest index on ties, degree 0
           "[csp][ordering]") {
   csp::Model model;
   const csp::Variable lonely = model.add_variable("lonely", 0, 1);  // degree 0: last
-  const csp::Variable a = model.add_variable("a", 0, 3);             // 4 / 2 = 2
-  const csp::Variable b = model.add_variable("b", 0, 2);             // 3 / 3 = 1
-  const csp::Variable c = model.add_variable("c", 0, 5);             // 6 / 6 = 1
+  const csp::Variable a = model.add_variable("a", 0, 3);            // 4 / 2 = 2
+  const csp::Variable b = model.add_variable("b", 0, 2);            // 3 / 3 = 1
+  const csp::Variable c = model.add_variable("c", 0, 5);            // 6 / 6 = 1
   const auto any = [](csp::Value, csp::Value) { return true; };
   model.add_binary(a, b, any);
   model.add_binary(a, c, any);
   model.add_binary(b, c, any);
   model.add_binary(b, c, any);
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 4; ++i)
     model.add_binary(c, c, any);  // unary, counted twice each in the degree of c
-  }
   REQUIRE(model.degree(lonely) == 0);
   REQUIRE(model.degree(b) == 3);
   REQUIRE(model.degree(c) == 11);  // 3 binary + 4 unary x 2: 6/11 < 1
@@ -141,7 +132,8 @@ TEST_CASE("smallest domain first re-selects after propagation", "[csp][ordering]
   const csp::Variable a = model.add_variable("a", 0, 1);
   const csp::Variable b = model.add_variable("b", 0, 2);
   const csp::Variable c = model.add_variable("c", 0, 3);
-  model.add_binary(a, c, [](csp::Value x, csp::Value y) { return x != 0 || y >= 2; });
+  model.add_binary(
+      a, c, [](csp::Value x, csp::Value y) { return x != 0 || y >= 2; });
   model.add_binary(b, c, [](csp::Value, csp::Value) { return true; });
   SelectionRecorder recorder;
   csp::SolveOptions options;
@@ -211,11 +203,8 @@ TEST_CASE("value orders: ascending, descending and least constraining", "[csp][o
     options.value_order = order;
     options.stored_solutions = 12;
     std::vector<csp::Value> x_values;
-    for (const csp::Solution& s : csp::Solver(model).solve(options).solutions) {
-      if (x_values.empty() || x_values.back() != s[0]) {
-        x_values.push_back(s[0]);
-      }
-    }
+    for (const csp::Solution& s : csp::Solver(model).solve(options).solutions)
+      if (x_values.empty() || x_values.back() != s[0]) x_values.push_back(s[0]);
     return x_values;
   };
   CHECK(first_solutions(csp::ValueOrder::ascending) == std::vector<csp::Value>{0, 1, 2});

@@ -5,8 +5,7 @@
 
 #include "random_problems.hpp"
 
-TEST_CASE("random CSPs: the engine enumerates exactly the brute-force solutions",
-          "[csp][random]") {
+TEST_CASE("random CSPs: the engine enumerates exactly the brute-force solutions", "[csp][random]") {
   std::mt19937 random(20240601);
   const std::vector<csp_test::Configuration> configurations = csp_test::all_configurations(true);
   std::uint64_t total_solutions = 0;
@@ -16,9 +15,9 @@ TEST_CASE("random CSPs: the engine enumerates exactly the brute-force solutions"
         problem.model, [&](const csp::Solution& s) { return problem.satisfies_non_binary(s); });
     total_solutions += expected.size();
     for (const csp_test::Configuration& configuration : configurations) {
-      INFO("problem " << problem_index << " (" << problem.model.variable_count()
-                      << " variables, " << problem.model.binary_constraints().size()
-                      << " binary constraints) " << configuration.describe());
+      INFO("problem " << problem_index << " (" << problem.model.variable_count() << " variables, "
+                      << problem.model.binary_constraints().size() << " binary constraints) "
+                      << configuration.describe());
       csp::Statistics statistics;
       const std::vector<csp::Solution> found =
           csp_test::sorted_solutions(problem.model, configuration.options(), &statistics);
@@ -26,9 +25,8 @@ TEST_CASE("random CSPs: the engine enumerates exactly the brute-force solutions"
       CHECK(statistics.solutions == expected.size());
       const std::uint64_t leaves = statistics.failures + statistics.solutions;
       CHECK(statistics.backtracks + 1 == leaves);
-      if (configuration.branching == csp::Branching::binary) {
+      if (configuration.branching == csp::Branching::binary)
         CHECK(statistics.nodes == 2 * leaves - 1);
-      }
       CHECK(problem.partial_contracts_kept());
     }
   }

@@ -9,33 +9,30 @@ namespace csp_test {
 void PartialCallLog::on_assign(const csp::DomainView& domains, csp::Variable x, csp::Value v,
                                bool was_accepted) {
   ++assign_calls;
-  if (!domains.is_fixed(x) || domains.value(x) != v) {
-    contract_broken = true;
-  }
-  if (was_accepted) {
-    accepted.emplace_back(x, v);
-  }
+  if (!domains.is_fixed(x) || domains.value(x) != v) contract_broken = true;
+  if (was_accepted) accepted.emplace_back(x, v);
 }
 
 void PartialCallLog::on_unassign(const csp::DomainView& domains, csp::Variable x, csp::Value v) {
   ++undo_calls;
   if (accepted.empty() || accepted.back() != std::pair{x, v} || !domains.is_fixed(x) ||
-      domains.value(x) != v) {
+      domains.value(x) != v)
     contract_broken = true;
-  }
-  if (!accepted.empty()) {
-    accepted.pop_back();
-  }
+  if (!accepted.empty()) accepted.pop_back();
 }
 
 bool RandomProblem::satisfies_non_binary(const csp::Solution& s) const {
-  return std::all_of(checks.begin(), checks.end(), [&](const SolutionChecker& c) { return c(s); });
+  return std::all_of(
+      checks.begin(), checks.end(), [&](const SolutionChecker& c) { return c(s); });
 }
 
 bool RandomProblem::partial_contracts_kept() const {
-  return std::all_of(partial_logs.begin(), partial_logs.end(), [](const auto& log) {
-    return !log->contract_broken && log->accepted.empty() && log->assign_calls >= log->undo_calls;
-  });
+  return std::all_of(
+      partial_logs.begin(), partial_logs.end(),
+      [](const auto& log) {
+        return !log->contract_broken && log->accepted.empty() &&
+               log->assign_calls >= log->undo_calls;
+      });
 }
 
 namespace {
@@ -45,21 +42,19 @@ class AtMostCount final : public csp::PartialConstraint {
  public:
   AtMostCount(std::vector<csp::Variable> scope, csp::Value value, int limit,
               std::shared_ptr<PartialCallLog> log)
-      : PartialConstraint("at-most-count", std::move(scope)), value_(value), limit_(limit),
+      : PartialConstraint("at-most-count", std::move(scope)),
+        value_(value),
+        limit_(limit),
         log_(std::move(log)) {}
 
   bool on_assign(const csp::DomainView& domains, csp::Variable x, csp::Value v) override {
     const bool accept = v != value_ || count_ < limit_;
-    if (accept && v == value_) {
-      ++count_;
-    }
+    if (accept && v == value_) ++count_;
     log_->on_assign(domains, x, v, accept);
     return accept;
   }
   void on_unassign(const csp::DomainView& domains, csp::Variable x, csp::Value v) override {
-    if (v == value_) {
-      --count_;
-    }
+    if (v == value_) --count_;
     log_->on_unassign(domains, x, v);
   }
 
@@ -78,9 +73,7 @@ class AllDifferentSoFar final : public csp::PartialConstraint {
 
   bool on_assign(const csp::DomainView& domains, csp::Variable x, csp::Value v) override {
     const bool accept = taken_[v] == 0;
-    if (accept) {
-      ++taken_[v];
-    }
+    if (accept) ++taken_[v];
     log_->on_assign(domains, x, v, accept);
     return accept;
   }
@@ -104,18 +97,13 @@ class SumAtMost final : public csp::Propagator {
   // Idempotent: lowering maxima leaves the minima, hence the bounds, unchanged.
   csp::PropagationStatus propagate(csp::Pruner& pruner) override {
     std::int64_t minima = 0;
-    for (const csp::Variable x : scope()) {
-      minima += pruner.domains().min(x);
-    }
-    if (minima > bound_) {
-      return csp::PropagationStatus::failed;
-    }
+    for (const csp::Variable x : scope()) minima += pruner.domains().min(x);
+    if (minima > bound_) return csp::PropagationStatus::failed;
     for (const csp::Variable x : scope()) {
       const std::int64_t highest = bound_ - (minima - pruner.domains().min(x));
       if (highest < pruner.domains().max(x) &&
-          !pruner.remove_above(x, static_cast<csp::Value>(highest))) {
+          !pruner.remove_above(x, static_cast<csp::Value>(highest)))
         return csp::PropagationStatus::failed;
-      }
     }
     return csp::PropagationStatus::fixpoint;
   }
@@ -140,14 +128,11 @@ int uniform(std::mt19937& random, int low, int high) {
 
 std::vector<csp::Variable> random_scope(std::mt19937& random, std::size_t variable_count) {
   std::vector<csp::Variable> scope;
-  for (std::uint32_t var = 0; var < variable_count; ++var) {
-    if (uniform(random, 0, 1) == 1) {
-      scope.push_back(csp::Variable{var});
-    }
-  }
+  for (std::uint32_t var = 0; var < variable_count; ++var)
+    if (uniform(random, 0, 1) == 1) scope.push_back(csp::Variable{var});
   if (scope.empty()) {
-    scope.push_back(csp::Variable{static_cast<std::uint32_t>(
-        uniform(random, 0, static_cast<int>(variable_count) - 1))});
+    scope.push_back(csp::Variable{
+        static_cast<std::uint32_t>(uniform(random, 0, static_cast<int>(variable_count) - 1))});
   }
   return scope;
 }
@@ -155,9 +140,7 @@ std::vector<csp::Variable> random_scope(std::mt19937& random, std::size_t variab
 std::vector<csp::Value> scope_values(const std::vector<csp::Variable>& scope,
                                      const csp::Solution& s) {
   std::vector<csp::Value> values;
-  for (const csp::Variable x : scope) {
-    values.push_back(s[x.index]);
-  }
+  for (const csp::Variable x : scope) values.push_back(s[x.index]);
   return values;
 }
 
@@ -170,9 +153,7 @@ void add_random_variable(std::mt19937& random, csp::Model& model) {
   } else {  // wide and sparse: several bitset words
     std::vector<csp::Value> values;
     const int count = uniform(random, 1, 3);
-    for (int i = 0; i < count; ++i) {
-      values.push_back(uniform(random, 0, 300));
-    }
+    for (int i = 0; i < count; ++i) values.push_back(uniform(random, 0, 300));
     model.add_variable(name, values);
   }
 }
@@ -180,9 +161,10 @@ void add_random_variable(std::mt19937& random, csp::Model& model) {
 void add_random_binary(std::mt19937& random, csp::Model& model) {
   const auto count = static_cast<int>(model.variable_count());
   const csp::Variable x{static_cast<std::uint32_t>(uniform(random, 0, count - 1))};
-  const csp::Variable y = uniform(random, 0, 9) == 0
-                              ? x
-                              : csp::Variable{static_cast<std::uint32_t>(uniform(random, 0, count - 1))};
+  const csp::Variable y =
+      uniform(random, 0, 9) == 0
+          ? x
+          : csp::Variable{static_cast<std::uint32_t>(uniform(random, 0, count - 1))};
   const int density = uniform(random, 40, 90);
   const std::uint64_t seed = random();
   const auto allowed = [seed, density](csp::Value a, csp::Value b) {
@@ -197,17 +179,13 @@ void add_random_binary(std::mt19937& random, csp::Model& model) {
       const bool allowed_form = uniform(random, 0, 1) == 0;
       std::vector<std::pair<csp::Value, csp::Value>> pairs;
       for (const csp::Value a : model.initial_values(x)) {
-        for (const csp::Value b : model.initial_values(y)) {
-          if (allowed(a, b) == allowed_form) {
-            pairs.emplace_back(a, b);
-          }
-        }
+        for (const csp::Value b : model.initial_values(y))
+          if (allowed(a, b) == allowed_form) pairs.emplace_back(a, b);
       }
-      if (allowed_form) {
+      if (allowed_form)
         model.add_allowed_pairs(x, y, pairs, "random-allowed-table");
-      } else {
+      else
         model.add_forbidden_pairs(x, y, pairs, "random-forbidden-table");
-      }
       break;
     }
   }
@@ -219,13 +197,9 @@ RandomProblem make_random_problem(std::mt19937& random) {
   RandomProblem problem;
   csp::Model& model = problem.model;
   const int variables = uniform(random, 1, 6);
-  for (int i = 0; i < variables; ++i) {
-    add_random_variable(random, model);
-  }
+  for (int i = 0; i < variables; ++i) add_random_variable(random, model);
   const int binaries = uniform(random, 0, 2 * variables);
-  for (int i = 0; i < binaries; ++i) {
-    add_random_binary(random, model);
-  }
+  for (int i = 0; i < binaries; ++i) add_random_binary(random, model);
   const std::size_t n = model.variable_count();
 
   if (uniform(random, 0, 2) == 0) {

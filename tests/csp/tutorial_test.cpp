@@ -12,11 +12,11 @@
 
 namespace tutorial {
 
-constexpr int slot_count = 4;       // time slots 0..3
-constexpr int rooms_per_slot = 2;   // at most two exams at the same time
+constexpr int slot_count = 4;      // time slots 0..3
+constexpr int rooms_per_slot = 2;  // at most two exams at the same time
 
 // Step 1: the data. Exams, and the pairs of exams that share students.
-const std::array<std::string, 6> exams = {"algebra", "biology",   "chemistry",
+const std::array<std::string, 6> exams = {"algebra",   "biology",   "chemistry",
                                           "databases", "economics", "french"};
 const std::array<std::pair<int, int>, 7> shared_students = {
     {{0, 1}, {0, 2}, {1, 3}, {2, 3}, {2, 4}, {3, 5}, {4, 5}}};
@@ -29,9 +29,8 @@ class RoomCapacity final : public csp::PartialConstraint {
       : PartialConstraint("room capacity", std::move(exam_slots)) {}
 
   bool on_assign(const csp::DomainView&, csp::Variable, csp::Value slot) override {
-    if (exams_in_slot_[slot] == rooms_per_slot) {
+    if (exams_in_slot_[slot] == rooms_per_slot)
       return false;  // rejected: the engine will not call on_unassign for this one
-    }
     ++exams_in_slot_[slot];
     return true;
   }
@@ -51,23 +50,19 @@ class RoomCapacity final : public csp::PartialConstraint {
 class RoomCapacityPropagator final : public csp::Propagator {
  public:
   explicit RoomCapacityPropagator(std::vector<csp::Variable> exam_slots)
-      : Propagator("room capacity (pruning)", std::move(exam_slots),
-                   csp::PropagatorWake::on_fix) {}
+      : Propagator("room capacity (pruning)", std::move(exam_slots), csp::PropagatorWake::on_fix) {}
 
   csp::PropagationStatus propagate(csp::Pruner& pruner) override {
     while (const std::optional<csp::Variable> exam = pruner.next_fixed()) {
       const csp::Value slot = pruner.domains().value(*exam);
-      if (exams_in_slot_[slot] == rooms_per_slot) {
+      if (exams_in_slot_[slot] == rooms_per_slot)
         return csp::PropagationStatus::failed;  // a third exam: nothing changed yet
-      }
       ++exams_in_slot_[slot];
       pruner.save_for_undo(static_cast<std::uint64_t>(slot));
       if (exams_in_slot_[slot] == rooms_per_slot) {
-        for (const csp::Variable other : scope()) {
-          if (!pruner.domains().is_fixed(other) && !pruner.remove(other, slot)) {
+        for (const csp::Variable other : scope())
+          if (!pruner.domains().is_fixed(other) && !pruner.remove(other, slot))
             return csp::PropagationStatus::failed;
-          }
-        }
       }
     }
     return csp::PropagationStatus::fixpoint;
@@ -83,36 +78,29 @@ csp::Model make_timetable(bool with_propagator) {
   csp::Model model;
   // Step 2: one variable per exam, its value the time slot.
   std::vector<csp::Variable> slot_of;
-  for (const std::string& exam : exams) {
+  for (const std::string& exam : exams)
     slot_of.push_back(model.add_variable(exam, 0, slot_count - 1));
-  }
   // Step 3: binary constraints. A predicate: exams sharing students are in different slots.
   for (const auto& [a, b] : shared_students) {
-    model.add_binary(slot_of[a], slot_of[b], [](csp::Value x, csp::Value y) { return x != y; },
-                     exams[a] + " != " + exams[b]);
+    model.add_binary(
+        slot_of[a], slot_of[b], [](csp::Value x, csp::Value y) { return x != y; },
+        exams[a] + " != " + exams[b]);
   }
   // ... and a table: algebra is strictly before databases (the allowed pairs of slots).
   std::vector<std::pair<csp::Value, csp::Value>> before;
-  for (csp::Value x = 0; x < slot_count; ++x) {
-    for (csp::Value y = x + 1; y < slot_count; ++y) {
-      before.emplace_back(x, y);
-    }
-  }
+  for (csp::Value x = 0; x < slot_count; ++x)
+    for (csp::Value y = x + 1; y < slot_count; ++y) before.emplace_back(x, y);
   model.add_allowed_pairs(slot_of[0], slot_of[3], before, "algebra before databases");
   // Step 4: the partial constraint (the model owns it).
   model.add_partial(std::make_unique<RoomCapacity>(slot_of));
   // Step 5: a global constraint, checked on complete timetables: every slot is used.
   model.add_global("every slot used", [slot_of](const csp::DomainView& domains) {
     std::array<bool, slot_count> used{};
-    for (const csp::Variable exam : slot_of) {
-      used[domains.value(exam)] = true;
-    }
+    for (const csp::Variable exam : slot_of) used[domains.value(exam)] = true;
     return std::all_of(used.begin(), used.end(), [](bool u) { return u; });
   });
   // Step 6: optionally the pruning version of the capacity rule.
-  if (with_propagator) {
-    model.add_propagator(std::make_unique<RoomCapacityPropagator>(slot_of));
-  }
+  if (with_propagator) model.add_propagator(std::make_unique<RoomCapacityPropagator>(slot_of));
   return model;
 }
 
@@ -133,9 +121,7 @@ namespace {
 
 bool timetable_is_valid(const csp::Solution& slots) {
   std::array<int, tutorial::slot_count> count{};
-  for (const csp::Value slot : slots) {
-    ++count[slot];
-  }
+  for (const csp::Value slot : slots) ++count[slot];
   return std::all_of(count.begin(), count.end(),
                      [](int c) { return c >= 1 && c <= tutorial::rooms_per_slot; });
 }

@@ -85,16 +85,22 @@ CompileOptions options_for(const Compiler& compiler, const ParameterChoice& choi
   for (const CompilerOption& option : compiler.declared_options()) {
     const std::string& name = option.name;
     std::string_view value;
-    if (name == "phases") value = choice.pick(0, {"away-from-start", "hints", "none"});
-    else if (name == "implied") value = choice.pick(2, {"switches", "both-ways", "none"});
-    else if (name == "blocks") value = choice.pick(4, {"off", "on"});
-    else if (name == "configuration") value = choice.pick(6, {"default", "plain", "sat", "unsat"});
+    if (name == "phases")
+      value = choice.pick(0, {"away-from-start", "hints", "none"});
+    else if (name == "implied")
+      value = choice.pick(2, {"switches", "both-ways", "none"});
+    else if (name == "blocks")
+      value = choice.pick(4, {"off", "on"});
+    else if (name == "configuration")
+      value = choice.pick(6, {"default", "plain", "sat", "unsat"});
     else if (name == "acyclicity")
       value = choice.pick(8, {acyclicity_check_names[0], acyclicity_check_names[1]});
     else if (name == "variable-ordering")
       value = csp_variable_ordering_names[(choice.bits >> 10) & 3u];
-    else if (name == "value-ordering") value = csp_value_ordering_names[(choice.bits >> 12) & 3u];
-    else if (name == "explain-seconds") value = "0.5";
+    else if (name == "value-ordering")
+      value = csp_value_ordering_names[(choice.bits >> 12) & 3u];
+    else if (name == "explain-seconds")
+      value = "0.5";
     if (!value.empty()) options.parameters.emplace(name, std::string(value));
   }
   return options;
@@ -114,8 +120,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ParameterChoice choice;
   choice.bits = static_cast<std::uint16_t>(bytes.next() | (bytes.next() << 8));
 
-  const Compiler* found_map = nullptr;      // some compiler that returned a map
-  const Compiler* proved_none = nullptr;    // some complete compiler that proved none exists
+  const Compiler* found_map = nullptr;    // some compiler that returned a map
+  const Compiler* proved_none = nullptr;  // some complete compiler that proved none exists
   std::string found_map_text, proved_none_text;
   for (const Compiler* compiler : builtin_compilers().compilers()) {
     CompileResult result;
@@ -138,7 +144,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } else if (result.status == CompileStatus::unbuildable) {
       fuzz::require(compiler->is_complete(),
                     compiler->name() + " is incomplete but said unbuildable");
-      fuzz::require(!result.reason.empty(), compiler->name() + " said unbuildable without a reason");
+      fuzz::require(!result.reason.empty(),
+                    compiler->name() + " said unbuildable without a reason");
       proved_none = compiler;
       proved_none_text = describe(s, *compiler, result);
     }

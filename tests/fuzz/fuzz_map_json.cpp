@@ -9,8 +9,8 @@
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "termes/io/map_json.hpp"
 #include "termes/construction/probability_check.hpp"
+#include "termes/io/map_json.hpp"
 #include "termes/io/render.hpp"
 #include "termes/io/structure_format.hpp"
 #include "termes/model/validator.hpp"
@@ -54,7 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::finding(std::string("parse_map_json threw something other than InputError: ") + e.what());
   }
   const Structure& s = file.structure;
-  fuzz::require(structure_problem(s).empty(), "a map file was read whose structure is not well formed");
+  fuzz::require(structure_problem(s).empty(),
+                "a map file was read whose structure is not well formed");
   fuzz::require(file.map.rows() == s.rows() && file.map.cols() == s.cols(),
                 "the map read has another size than its structure");
 
@@ -75,7 +76,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ValidationReport report = validate_map(s, file.map);
   (void)report.summary();
   (void)report.lines(3);
-  fuzz::require(report.valid() == (report.total() == 0), "report.valid() disagrees with its counts");
+  fuzz::require(report.valid() == (report.total() == 0),
+                "report.valid() disagrees with its counts");
   // `termes validate` and `termes simulate` check the probabilities of every map they read.
   const ProbabilityReport probabilities = check_probabilities(s, file.map);
   (void)probabilities.summary();
@@ -92,11 +94,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   // What the writer makes of it reads back the same.
   try {
-    const MapFile again = parse_map_json(format_map_json(s, file.map, {{"note", "again"}}), "again.json");
+    const MapFile again =
+        parse_map_json(format_map_json(s, file.map, {{"note", "again"}}), "again.json");
     fuzz::require(again.structure == s, "map JSON round trip changed the structure");
     fuzz::require(same_map(s, file.map, again.map), "map JSON round trip changed the map");
   } catch (const InputError& error) {
-    fuzz::finding(std::string("format_map_json wrote text its own reader rejects: ") + error.what());
+    fuzz::finding(std::string("format_map_json wrote text its own reader rejects: ") +
+                  error.what());
   }
   return 0;
 }

@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "termes/io/map_json.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
 #include "termes/construction/simulation.hpp"
+#include "termes/io/map_json.hpp"
 #include "termes/model/validator.hpp"
 
 using namespace termes;
@@ -63,7 +63,8 @@ void check_probabilities(const Structure& s, const Map& map, const TransitionGra
     fuzz::require(!std::isnan(v), "a visiting probability is NaN");
 
   const TransitionProbabilities uniform = uniform_transition_probabilities(graph);
-  fuzz::require(constraint_violation(graph, uniform, 0) < 1e-12, "uniform probabilities infeasible");
+  fuzz::require(constraint_violation(graph, uniform, 0) < 1e-12,
+                "uniform probabilities infeasible");
   const double largest = largest_feasible_min_probability(graph);
   fuzz::require(largest > 0 && largest <= 1, "largest feasible minimum outside (0, 1]");
   const std::vector<double> visiting = visiting_probabilities(graph, uniform);
@@ -81,8 +82,7 @@ void check_probabilities(const Structure& s, const Map& map, const TransitionGra
   fuzz::require(std::abs(at_exits - 1) < 1e-9, "the exits are not reached with probability 1");
   fuzz::require(std::abs(visiting[graph.start_node()] - 1) < 1e-12, "the start is not visited");
 
-  for (const std::vector<double>& demand :
-       {unit_demand(graph), remaining_brick_demand(graph, s)}) {
+  for (const std::vector<double>& demand : {unit_demand(graph), remaining_brick_demand(graph, s)}) {
     const VisitingObjective objective(graph, demand);
     std::vector<double> gradient(graph.edge_count()), visits(graph.node_count());
     const double value = objective.value_and_gradient(uniform, gradient, visits);
@@ -103,7 +103,8 @@ void check_probabilities(const Structure& s, const Map& map, const TransitionGra
       options.method = method;
       options.min_probability = largest / 4;
       options.max_iterations = 8;
-      const OptimizationResult result = optimize_transition_probabilities(objective, stored, options);
+      const OptimizationResult result =
+          optimize_transition_probabilities(objective, stored, options);
       fuzz::require(result.transition.size() == graph.edge_count(), "optimiser changed the size");
       fuzz::require(constraint_violation(graph, result.transition, options.min_probability) < 1e-9,
                     "optimiser returned infeasible probabilities");

@@ -22,12 +22,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::require_position_in_text(error, text, file_name);
     return 0;
   } catch (const std::exception& e) {
-    fuzz::finding(std::string("parse_structure threw something other than InputError: ") + e.what());
+    fuzz::finding(std::string("parse_structure threw something other than InputError: ") +
+                  e.what());
   }
-  fuzz::require(structure_problem(structure).empty(), "a structure was read that is not well formed");
-  fuzz::require(structure.cell_count() ==
-                    static_cast<std::size_t>(structure.rows()) * structure.cols(),
-                "cell count differs from rows x cols");
+  fuzz::require(structure_problem(structure).empty(),
+                "a structure was read that is not well formed");
+  fuzz::require(
+      structure.cell_count() == static_cast<std::size_t>(structure.rows()) * structure.cols(),
+      "cell count differs from rows x cols");
   // What the writer makes of it reads back equal.
   try {
     const Structure again = parse_structure(format_structure(structure), "again.txt");

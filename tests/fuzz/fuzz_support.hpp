@@ -44,7 +44,8 @@ inline void require_position_in_text(const InputError& error, std::string_view t
   if (end == std::string_view::npos) end = text.size();
   require(error.column() <= end - begin + 1, "InputError names a column after the end of its line");
   const std::string_view what = error.what();
-  require(what.substr(0, file_name.size()) == file_name, "InputError message does not start with FILE");
+  require(what.substr(0, file_name.size()) == file_name,
+          "InputError message does not start with FILE");
 }
 
 }  // namespace termes::fuzz

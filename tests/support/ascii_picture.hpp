@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
+#include "termes/io/structure_format.hpp"
 #include "termes/model/map.hpp"
 #include "termes/model/structure.hpp"
-#include "termes/io/structure_format.hpp"
 
 namespace termes::testing {
 
@@ -71,9 +71,12 @@ inline Picture parse_picture(std::string_view art) {
   picture.map = Map(s);
   const auto apply = [&](Index a, Index b, const std::string& symbol, const char* forward,
                          const char* backward) {
-    if (symbol == forward) picture.map.set_edge(a, b);
-    else if (symbol == backward) picture.map.set_edge(b, a);
-    else if (symbol == "!") picture.map.set_edge(a, b), picture.map.set_edge(b, a);
+    if (symbol == forward)
+      picture.map.set_edge(a, b);
+    else if (symbol == backward)
+      picture.map.set_edge(b, a);
+    else if (symbol == "!")
+      picture.map.set_edge(a, b), picture.map.set_edge(b, a);
     else if (symbol != "?" && symbol != ".")
       throw std::invalid_argument("picture: unexpected edge symbol '" + symbol + "'");
   };

@@ -11,7 +11,8 @@ namespace termes::testing {
 
 // Heights 1..3 on a rows x cols grid, holes with probability 1/hole_odds (0: none); returns the
 // locations in index order.
-inline std::vector<Index> draw_random_heights(Random& random, Structure& s, std::uint32_t hole_odds) {
+inline std::vector<Index> draw_random_heights(Random& random, Structure& s,
+                                              std::uint32_t hole_odds) {
   std::vector<Index> locations;
   for (Index i = 0; i < s.cell_count(); ++i) {
     if (hole_odds != 0 && random.below(hole_odds) == 0) continue;

@@ -35,7 +35,8 @@ inline std::string temporary_directory() {
 
 inline ProgramRun run_program(const std::string& command_line) {
   static int counter = 0;
-  const std::string base = "/tmp/termes-run-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+  const std::string base =
+      "/tmp/termes-run-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
   const std::string full = command_line + " >" + base + ".out 2>" + base + ".err";
   const int raw = std::system(full.c_str());
   ProgramRun run;

@@ -4,8 +4,8 @@
 
 #include <string_view>
 
-#include "termes/model/structure.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/structure.hpp"
 
 namespace termes::testing {
 

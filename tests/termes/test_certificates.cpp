@@ -5,8 +5,8 @@
 #include "support/brute_force.hpp"
 #include "support/structure_text.hpp"
 #include "termes/compilers/exact/certificates.hpp"
-#include "termes/model/random.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/random.hpp"
 #include "termes/model/validator.hpp"
 
 using namespace termes;

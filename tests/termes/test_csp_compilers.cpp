@@ -24,10 +24,10 @@
 #include "support/random_structure.hpp"
 #include "support/structure_text.hpp"
 #include "termes/compilers/csp_models/edge_csp.hpp"
-#include "termes/generators/generators.hpp"
 #include "termes/compilers/csp_models/location_csp.hpp"
-#include "termes/model/random.hpp"
+#include "termes/generators/generators.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/random.hpp"
 
 using namespace termes;
 using termes::testing::brute_force_map;
@@ -85,8 +85,10 @@ SweepOutcome sweep_3x3(Cell start, Cell exit) {
     set_heights_from_code(s, code);
     s.set_start(s.index(start));
     s.add_exit(s.index(exit));
-    if (brute_force_map(s)) ++outcome.buildable;
-    else ++outcome.unbuildable;
+    if (brute_force_map(s))
+      ++outcome.buildable;
+    else
+      ++outcome.unbuildable;
     if (outcome.first_disagreement.empty()) outcome.first_disagreement = disagreement(s);
   }
   return outcome;
@@ -250,8 +252,10 @@ TEST_CASE("random 3x4 and 4x4 structures with holes agree with the oracle", "[cs
   }
 }
 
-TEST_CASE("the face constraints instead of the cycle check keep both compilers complete and "
-          "sound, also with the start inside and several exits", "[csp-compilers][faces]") {
+TEST_CASE(
+    "the face constraints instead of the cycle check keep both compilers complete and "
+    "sound, also with the start inside and several exits",
+    "[csp-compilers][faces]") {
   Random random(15);
   CompileOptions faces;
   faces.parameters = {{"acyclicity", "faces"}};
@@ -336,9 +340,9 @@ TEST_CASE("unknown ordering names are refused with the list of names", "[csp-com
     CHECK_THROWS_WITH(run_compiler(compiler_named(name), s, with_orderings("", "best")),
                       Catch::Contains("away-from-start"));
     // Also when the structure is refused before any search.
-    CHECK_THROWS_AS(run_compiler(compiler_named(name), parse("1S 3 1E\n"),
-                                 with_orderings("fastest", "")),
-                    std::invalid_argument);
+    CHECK_THROWS_AS(
+        run_compiler(compiler_named(name), parse("1S 3 1E\n"), with_orderings("fastest", "")),
+        std::invalid_argument);
   }
 }
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "termes/compilers/csp_models/dynamic_topological_order.hpp"
-#include "termes/model/random.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/random.hpp"
 
 using namespace termes;
 
@@ -107,8 +107,10 @@ TEST_CASE("random insertions and LIFO removals agree with a naive reachability t
         const bool added_edge = topo.add_edge(from, to);
         REQUIRE(added_edge == !closes_cycle);
         REQUIRE(topo.has_edge(from, to) == added_edge);
-        if (added_edge) added.emplace_back(from, to), ++accepted;
-        else ++refused;
+        if (added_edge)
+          added.emplace_back(from, to), ++accepted;
+        else
+          ++refused;
         REQUIRE(order_is_topological(s, topo));
       }
     }

@@ -71,7 +71,8 @@ TEST_CASE("random-buildable: the witness is valid and steep edges do occur", "[g
     CHECK(validate_map(g.structure, *g.witness).valid());
     CHECK_FALSE(find_unbuildability_certificate(g.structure));
     std::size_t steep = 0;
-    for_each_adjacent_pair(g.structure, [&](Index a, Index b) { steep += !g.structure.traversable(a, b); });
+    for_each_adjacent_pair(g.structure,
+                           [&](Index a, Index b) { steep += !g.structure.traversable(a, b); });
     CHECK(steep > 0);
   }
 }
@@ -137,8 +138,10 @@ unsigned traversable_neighbours(const Structure& s, Index v) {
 }
 }  // namespace
 
-TEST_CASE("terrain: holes and cliffs, every location with two traversable neighbours, connected "
-          "and without cut vertices", "[generators][terrain]") {
+TEST_CASE(
+    "terrain: holes and cliffs, every location with two traversable neighbours, connected "
+    "and without cut vertices",
+    "[generators][terrain]") {
   for (const double holes : {0.0, 0.03, 0.125, 0.3})
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
       const GeneratedStructure g = generate(Family::terrain, terrain(40, seed, holes));

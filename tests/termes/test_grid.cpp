@@ -64,7 +64,7 @@ TEST_CASE("grid: the neighbourhood of a location", "[grid]") {
   const Neighbourhood n = neighbourhood(s, 1);
   CHECK(n.location == 1);
   CHECK(n.neighbours == std::array<Index, 4>{no_index, 2, 4, 0});
-  CHECK(n.present == 14);     // east, south, west
+  CHECK(n.present == 14);      // east, south, west
   CHECK(n.traversable == 12);  // south, west
   CHECK(!n.is_start);
   CHECK(neighbourhood(s, 0).is_start);
@@ -96,7 +96,8 @@ TEST_CASE("grid: the location graph is a Boost.Graph incidence graph", "[grid]")
   CHECK(discovered == std::vector<Index>{0, 1, 3, 4, 5});
 
   // A vertex filter: without location 4, only 0, 1 and 3 are connected.
-  const LocationGraph without_4(s, [](Index v) { return v != 4; }, TraversableStep{&s});
+  const LocationGraph without_4(
+      s, [](Index v) { return v != 4; }, TraversableStep{&s});
   CHECK(without_4.has_vertex(3));
   CHECK(!without_4.has_vertex(4));
   CHECK(without_4.out_directions(1) == direction_bit(Direction::west));
@@ -126,9 +127,8 @@ TEST_CASE("grid: searches over the traversable graph", "[grid]") {
 
   BreadthFirstSearcher searcher(s.cell_count());
   std::vector<std::pair<Index, Index>> tree;
-  CHECK(searcher.search(g, Index{0}, [&](Index parent, Index child) {
-    tree.emplace_back(parent, child);
-  }) == 5);
+  CHECK(searcher.search(g, Index{0},
+                        [&](Index parent, Index child) { tree.emplace_back(parent, child); }) == 5);
   CHECK(tree == std::vector<std::pair<Index, Index>>{{0, 1}, {0, 3}, {1, 4}, {4, 5}});
   CHECK(std::vector<Index>(searcher.discovered().begin(), searcher.discovered().end()) ==
         std::vector<Index>{0, 1, 3, 4, 5});

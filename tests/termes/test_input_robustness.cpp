@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "termes/generators/generators.hpp"
-#include "termes/model/input_error.hpp"
 #include "termes/io/map_json.hpp"
-#include "termes/model/random.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
+#include "termes/model/random.hpp"
 
 using namespace termes;
 
@@ -28,10 +28,18 @@ std::string mutate(const std::string& text, Random& random) {
     const std::size_t at = random.below(out.size());
     const char ch = alphabet[random.below(alphabet.size())];
     switch (random.below(4)) {
-      case 0: out.erase(at, 1 + random.below(3)); break;
-      case 1: out.insert(at, out.substr(at, 1 + random.below(8))); break;
-      case 2: out[at] = ch; break;
-      default: out.insert(at, 1, ch); break;
+      case 0:
+        out.erase(at, 1 + random.below(3));
+        break;
+      case 1:
+        out.insert(at, out.substr(at, 1 + random.below(8)));
+        break;
+      case 2:
+        out[at] = ch;
+        break;
+      default:
+        out.insert(at, 1, ch);
+        break;
     }
   }
   return out;
@@ -52,7 +60,8 @@ std::vector<std::filesystem::path> fuzz_corpus(const std::string& harness) {
 TEST_CASE("mutated structure files are read or rejected with a position, never a crash",
           "[robustness]") {
   Random random(11);
-  const std::string valid = format_structure(generate(Family::random_buildable, {6, 3, 12}).structure);
+  const std::string valid =
+      format_structure(generate(Family::random_buildable, {6, 3, 12}).structure);
   int rejected = 0;
   for (int round = 0; round < 20000; ++round) {
     const std::string text = mutate(valid, random);
@@ -68,14 +77,13 @@ TEST_CASE("mutated structure files are read or rejected with a position, never a
   CHECK(rejected > 1000);
 }
 
-TEST_CASE("mutated map files are read or rejected with a position, never a crash",
-          "[robustness]") {
+TEST_CASE("mutated map files are read or rejected with a position, never a crash", "[robustness]") {
   Random random(12);
   const GeneratedStructure g = generate(Family::random_buildable, {4, 2, 7});
   Map map = *g.witness;
   for_each_adjacent_pair(g.structure, [&](Index a, Index b) {
-    if (g.structure.traversable(a, b)) map.points(a, b) ? map.set_probability(a, b, 0.5)
-                                                        : map.set_probability(b, a, 0.5);
+    if (g.structure.traversable(a, b))
+      map.points(a, b) ? map.set_probability(a, b, 0.5) : map.set_probability(b, a, 0.5);
   });
   const std::string valid = format_map_json(g.structure, map, {{"compiler", "test"}});
   int rejected = 0;

@@ -10,8 +10,8 @@
 #include <set>
 
 #include "support/random_structure.hpp"
-#include "termes/model/location_graph_faces.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/location_graph_faces.hpp"
 
 using namespace termes;
 
@@ -40,8 +40,10 @@ struct SquareFaces {
   SquareFaces(const Structure& s, bool traversable_only)
       : cols(s.cols() + 1), classes((s.rows() + 1) * cols) {
     const std::uint32_t rows = s.rows();
-    for (std::uint32_t c = 0; c <= s.cols(); ++c) classes.unite(at(0, 0), at(0, c)), classes.unite(at(0, 0), at(rows, c));
-    for (std::uint32_t r = 0; r <= rows; ++r) classes.unite(at(0, 0), at(r, 0)), classes.unite(at(0, 0), at(r, s.cols()));
+    for (std::uint32_t c = 0; c <= s.cols(); ++c)
+      classes.unite(at(0, 0), at(0, c)), classes.unite(at(0, 0), at(rows, c));
+    for (std::uint32_t r = 0; r <= rows; ++r)
+      classes.unite(at(0, 0), at(r, 0)), classes.unite(at(0, 0), at(r, s.cols()));
     for (std::uint32_t r = 0; r < rows; ++r)
       for (std::uint32_t c = 0; c < s.cols(); ++c) {
         const Index v = s.index(r, c);
@@ -141,7 +143,7 @@ TEST_CASE("faces of a flat 3 x 3: four unit squares and the outer face", "[faces
     if (f == faces.outer_face()) continue;
     const auto walk = faces.walk(f);
     for (std::size_t i = 0; i < 4; ++i)
-      if (faces.tail(walk[i]) + 1 == faces.head(walk[i]))  // going east
+      if (faces.tail(walk[i]) + 1 == faces.head(walk[i]))                 // going east
         CHECK(faces.head(walk[(i + 1) % 4]) == faces.head(walk[i]) + 3);  // then south
   }
 }
@@ -156,8 +158,7 @@ TEST_CASE("a hole makes one face of the eight locations around it", "[faces]") {
   CHECK(check_faces(s) == std::vector<std::size_t>{8, 8});
 }
 
-TEST_CASE("nested holes: a ring of holes around an island that has a hole of its own",
-          "[faces]") {
+TEST_CASE("nested holes: a ring of holes around an island that has a hole of its own", "[faces]") {
   // The island (rows 3-5, cols 3-5, hole at its centre) hangs on the one corridor cell (2,4).
   const Structure s = parse_structure(
       "1S 1 1 1 1 1 1 1 1\n"
@@ -201,20 +202,24 @@ TEST_CASE("one-cell corridors: walks pass their edges in both directions", "[fac
   const LocationGraphFaces faces(s, edges);
   std::size_t twice = 0;
   for (LocationEdges::Id e = 0; e < edges.count(); ++e)
-    twice += faces.face_on_right_of(forward_dart(e)) == faces.face_on_right_of(reverse(forward_dart(e)));
+    twice +=
+        faces.face_on_right_of(forward_dart(e)) == faces.face_on_right_of(reverse(forward_dart(e)));
   // The ten bridges: the corridor (0,0) .. (0,4) .. (3,4), the exit's edge and (3,4) .. (3,2);
   // the eight edges around the hole (3,1) form a cycle.
   CHECK(twice == 10);
 }
 
-TEST_CASE("random connected structures: faces of G and of its traversable subgraph agree with "
-          "the oracle", "[faces]") {
+TEST_CASE(
+    "random connected structures: faces of G and of its traversable subgraph agree with "
+    "the oracle",
+    "[faces]") {
   Random random(17);
   int checked_g = 0, checked_t = 0;
   for (int round = 0; round < 3000; ++round) {
     const auto rows = static_cast<std::uint32_t>(random.between(1, 6));
     const auto cols = static_cast<std::uint32_t>(random.between(2, 7));
-    const Structure s = termes::testing::random_structure(random, rows, cols, round % 3 == 0 ? 0 : 4);
+    const Structure s =
+        termes::testing::random_structure(random, rows, cols, round % 3 == 0 ? 0 : 4);
     if (connected(s, false)) check_faces(s), ++checked_g;
     if (connected(s, true)) check_faces(s, true), ++checked_t;
   }

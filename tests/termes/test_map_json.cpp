@@ -4,8 +4,8 @@
 
 #include "support/ascii_picture.hpp"
 #include "termes/generators/generators.hpp"
-#include "termes/model/input_error.hpp"
 #include "termes/io/map_json.hpp"
+#include "termes/model/input_error.hpp"
 #include "termes/model/validator.hpp"
 
 using namespace termes;
@@ -31,7 +31,8 @@ InputError map_error(const std::string& text) {
 
 std::string with(const std::string& field_and_value) {
   return R"({ "format": "termes-map/1", "heights": [[1,1],[1,1]], "start": [0,0],
-  "exits": [[1,1]], )" + field_and_value + " }";
+  "exits": [[1,1]], )" +
+         field_and_value + " }";
 }
 
 }  // namespace
@@ -59,8 +60,10 @@ TEST_CASE("write_map_json and parse_map_json round-trip maps and probabilities",
     const bool traversable = g.structure.traversable(a, b);
     steep += !traversable;
     if (++pairs % 3 == 0 && traversable) return;
-    if (map.points(a, b)) map.set_probability(a, b, traversable ? 0.25 : 0.5);
-    else map.set_probability(b, a, traversable ? 0.75 : 0.5);
+    if (map.points(a, b))
+      map.set_probability(a, b, traversable ? 0.25 : 0.5);
+    else
+      map.set_probability(b, a, traversable ? 0.75 : 0.5);
   });
   REQUIRE(steep > 0);
   const std::string text = format_map_json(g.structure, map, {{"compiler", "test"}, {"nodes", 3}});
@@ -121,10 +124,10 @@ TEST_CASE("malformed map files are reported as FILE:LINE:COL", "[json][errors]")
        1, 64, "start (0,1) is not a location"},
       {R"({ "format": "termes-map/1", "heights": [[1,1],[1,1]], "start": [0,0], "exits": [[0,0]], "edges": [] })",
        1, 81, "also the start"},
-      {R"({ "format": "termes-map/1", "heights": [[1,1],[1,1]], "start": [0,0], "exits": [[1,1]] })", 1,
-       88, "\"edges\""},
-      {R"({ "format": "termes-map/1", "heights": [[1,1],[1,1]], "start": [0,0], "edges": [] })", 1, 83,
-       "\"exits\""},
+      {R"({ "format": "termes-map/1", "heights": [[1,1],[1,1]], "start": [0,0], "exits": [[1,1]] })",
+       1, 88, "\"edges\""},
+      {R"({ "format": "termes-map/1", "heights": [[1,1],[1,1]], "start": [0,0], "edges": [] })", 1,
+       83, "\"exits\""},
       {R"({ "format": "termes-map/1", "heights": [[1,2000000]], "start": [0,0], "exits": [[0,1]], "edges": [] })",
        1, 44, "expected a height"},
   };

@@ -47,7 +47,8 @@ std::pair<int, int> check_every_orientation(const Structure& s, const Variant& v
   for (std::uint32_t bits = 0; bits < (1u << edges); ++bits) {
     std::vector<Literal> assumptions;
     for (std::size_t e = 0; e < edges; ++e)
-      assumptions.push_back((bits >> e) & 1u ? static_cast<Literal>(e + 1) : -static_cast<Literal>(e + 1));
+      assumptions.push_back((bits >> e) & 1u ? static_cast<Literal>(e + 1)
+                                             : -static_cast<Literal>(e + 1));
     const bool sat = solver.solve(assumptions) == SatSolver::Outcome::satisfiable;
     const Map map = encoding.decode([&](Literal l) { return ((bits >> (l - 1)) & 1u) != 0; });
     const ValidationReport report = validate_map(s, map);
@@ -89,8 +90,10 @@ TEST_CASE("the face encoding accepts exactly the valid maps of a corner of the b
   }
 }
 
-TEST_CASE("the face encoding, every orientation of random small structures with holes and "
-          "several exits", "[encoding]") {
+TEST_CASE(
+    "the face encoding, every orientation of random small structures with holes and "
+    "several exits",
+    "[encoding]") {
   // Every orientation of up to 14 edges, through the solver: under the sanitizers, which make
   // CaDiCaL about six times slower, the first 160 structures only.
 #ifdef __SANITIZE_ADDRESS__
@@ -103,9 +106,9 @@ TEST_CASE("the face encoding, every orientation of random small structures with 
   for (int round = 0; round < rounds; ++round) {
     const auto rows = static_cast<std::uint32_t>(random.between(2, 4));
     const auto cols = static_cast<std::uint32_t>(random.between(2, 4));
-    const Structure s = round % 2 == 0
-                      ? termes::testing::random_structure(random, rows, cols, 4)
-                      : termes::testing::random_structure_with_several_exits(random, rows, 4, 4);
+    const Structure s =
+        round % 2 == 0 ? termes::testing::random_structure(random, rows, cols, 4)
+                       : termes::testing::random_structure_with_several_exits(random, rows, 4, 4);
     const LocationEdges edges(s);
     // Faces need a connected location graph (the sat compiler refuses others before encoding).
     if (edges.count() > 14 || !location_graph_connected(s)) continue;
@@ -123,8 +126,10 @@ TEST_CASE("the face encoding, every orientation of random small structures with 
   CHECK(buildable > at_least_buildable);
 }
 
-TEST_CASE("the face encoding with the start off the outer face: 3 x 3 with the start in the "
-          "middle", "[encoding]") {
+TEST_CASE(
+    "the face encoding with the start off the outer face: 3 x 3 with the start in the "
+    "middle",
+    "[encoding]") {
   Random random(8);
   int buildable = 0;
   for (int round = 0; round < 60; ++round) {
@@ -181,8 +186,8 @@ TEST_CASE("face encoding: clauses guarded by the presence of the locations they 
   // A flat 5 x 5 square whose centre may be absent (termes repair --allow-remove): its absence
   // literal switches off Property 2 beside it and the clauses of the four unit squares around
   // it, and nothing else.
-  const Structure s = parse_structure("1S 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1E\n",
-                                      "test");
+  const Structure s =
+      parse_structure("1S 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1\n1 1 1 1 1E\n", "test");
   MapSatEncodingOptions options;
   options.traversable_ways = false;
   MapSatEncoding encoding(s, options);

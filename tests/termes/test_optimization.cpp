@@ -4,10 +4,10 @@
 
 #include <stdexcept>
 
-#include "termes/generators/generators.hpp"
-#include "termes/io/map_json.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
+#include "termes/generators/generators.hpp"
+#include "termes/io/map_json.hpp"
 
 using namespace termes;
 
@@ -137,8 +137,8 @@ TEST_CASE("projection onto the constraints", "[optimization]") {
 // start lies one rounding step above the upper bound 1 - (k - 1) P_min of an edge, and NLopt
 // refused it ("bounds 5 fail") with an exception that escaped the optimiser.
 TEST_CASE("SLSQP starts from a point at its upper bound", "[optimization][fuzz]") {
-  const MapFile file = read_map_file(TERMES_SOURCE_DIR
-                                     "/tests/fuzz/corpus/probabilities/optimised-developers.json");
+  const MapFile file =
+      read_map_file(TERMES_SOURCE_DIR "/tests/fuzz/corpus/probabilities/optimised-developers.json");
   const TransitionGraph graph(file.structure, file.map);
   const VisitingObjective objective(graph, unit_demand(graph));
   OptimizationOptions options = with_method(OptimizationMethod::slsqp);

@@ -6,12 +6,12 @@
 #include <functional>
 #include <stdexcept>
 
-#include "termes/generators/generators.hpp"
-#include "termes/construction/probabilities.hpp"
 #include "termes/construction/construction_quality.hpp"
+#include "termes/construction/probabilities.hpp"
 #include "termes/construction/probability_check.hpp"
-#include "termes/model/random.hpp"
+#include "termes/generators/generators.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/random.hpp"
 
 using namespace termes;
 
@@ -241,7 +241,8 @@ TEST_CASE("check_probabilities finds every kind of problem and counts beyond the
   CHECK(report.counts[static_cast<std::size_t>(Kind::zero)] == 1);
   CHECK(report.counts[static_cast<std::size_t>(Kind::wrong_sum)] == 2);
   REQUIRE(report.problems.size() == 2);
-  CHECK(report.lines().front() == "probabilities at (0,0): -0.5 for the edge to (0,1) is not a probability");
+  CHECK(report.lines().front() ==
+        "probabilities at (0,0): -0.5 for the edge to (0,1) is not a probability");
   CHECK(report.problems[1].location == Cell{1, 1});
   CHECK(report.summary() == "probabilities: 4 problems (1 not a probability, 1 zero, 2 wrong sum)");
   // A sum within the tolerance is fine.
@@ -250,7 +251,8 @@ TEST_CASE("check_probabilities finds every kind of problem and counts beyond the
   CHECK(check_probabilities(s, close).ok());
 }
 
-TEST_CASE("construction_quality: the bottleneck estimate on a hand-made map", "[probabilities][quality]") {
+TEST_CASE("construction_quality: the bottleneck estimate on a hand-made map",
+          "[probabilities][quality]") {
   // 2 x 2 flat, start (0,0), exit (1,1), both paths: P = 1, 1/2, 1/2, 1 under uniform choices.
   const Structure s = parse_structure("1S 1\n1 1E\n", "square.txt");
   const Map map = east_south(s);
@@ -265,7 +267,8 @@ TEST_CASE("construction_quality: the bottleneck estimate on a hand-made map", "[
   // Forcing every robot east makes (1,0) unreachable: no finite estimate.
   TransitionProbabilities east(graph.edge_count(), 0.0);
   for (std::size_t e = 0; e < graph.edge_count(); ++e) {
-    const Index tail = graph.location(graph.edge_tail(e)), head = graph.location(graph.edge_head(e));
+    const Index tail = graph.location(graph.edge_tail(e)),
+                head = graph.location(graph.edge_head(e));
     east[e] = tail == s.index(0, 0) ? (head == s.index(0, 1) ? 1.0 : 0.0) : 1.0;
   }
   const ConstructionQuality forced = construction_quality(graph, s, east, 2);
@@ -298,8 +301,8 @@ TEST_CASE("uniform_construction_quality agrees with the TransitionGraph computat
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const GeneratedStructure g = generate(Family::random_buildable, {12, seed, 4});
     const TransitionGraph graph(g.structure, *g.witness);
-    const ConstructionQuality by_graph = construction_quality(
-        graph, g.structure, uniform_transition_probabilities(graph), 3);
+    const ConstructionQuality by_graph =
+        construction_quality(graph, g.structure, uniform_transition_probabilities(graph), 3);
     const ConstructionQuality direct = uniform_construction_quality(g.structure, *g.witness, 3);
     CHECK(direct.smallest_visiting == Approx(by_graph.smallest_visiting).epsilon(1e-12));
     CHECK(direct.expected_trip_length == Approx(by_graph.expected_trip_length).epsilon(1e-12));

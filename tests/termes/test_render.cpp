@@ -124,8 +124,10 @@ TEST_CASE("SVG: the legend names every colour of the drawing and fits a narrow s
     CHECK_THAT(legend, Catch::Contains("where it got stuck"));
     CHECK_THAT(legend, Catch::Contains("height 1 to 3"));
     CHECK_THAT(legend, Catch::Contains(drawn ? "map edge too steep" : "wall: too steep"));
-    if (drawn == &undirected) CHECK_THAT(legend, Catch::Contains("without exactly one direction"));
-    else CHECK_THAT(legend, !Catch::Contains("without exactly one direction"));
+    if (drawn == &undirected)
+      CHECK_THAT(legend, Catch::Contains("without exactly one direction"));
+    else
+      CHECK_THAT(legend, !Catch::Contains("without exactly one direction"));
     // Every legend line fits: 12 px margins, a 22 px sample, about 0.6 em per character of
     // 11 px text.
     std::size_t longest = 0;

@@ -8,9 +8,9 @@
 #include "bfd/registry.hpp"
 #include "support/random_structure.hpp"
 #include "termes/generators/generators.hpp"
-#include "termes/repair/repair.hpp"
 #include "termes/io/structure_format.hpp"
 #include "termes/model/validator.hpp"
+#include "termes/repair/repair.hpp"
 
 using namespace termes;
 
@@ -67,7 +67,7 @@ bool some_repair_within(const Structure& s, std::size_t k, const RepairOptions& 
     }
   Structure trial = s;
   const std::function<bool(std::size_t, std::size_t)> search = [&](std::size_t from,
-                                                                    std::size_t left) {
+                                                                   std::size_t left) {
     if (buildable(trial)) return true;
     if (left == 0) return false;
     for (std::size_t i = from; i < changeable.size(); ++i) {
@@ -273,7 +273,8 @@ TEST_CASE("repair --allow-remove: fewest changes agree with brute force, removal
   CHECK(with_removal > 0);  // removals were chosen, not only height changes
 }
 
-TEST_CASE("repair: rafts, random-unbuildable, and buildable ones with a broken location", "[repair]") {
+TEST_CASE("repair: rafts, random-unbuildable, and buildable ones with a broken location",
+          "[repair]") {
   // The rafts of Fig. 4.D are unbuildable by construction (a one-cell bridge between two
   // rafts); the repair must find the fewest changes, cross-checked by brute force one below.
   for (std::uint32_t size = minimum_size(Family::rafts); size <= 9; ++size) {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "support/text_search.hpp"
-#include "termes/generators/generators.hpp"
 #include "termes/construction/replay.hpp"
+#include "termes/generators/generators.hpp"
 #include "termes/io/structure_format.hpp"
 
 using namespace termes;
@@ -56,11 +56,20 @@ Decoded decode(const Structure& s, std::uint32_t robots, const std::string& even
         at[r] = no_index;
         carrying[r] = false;
         break;
-      case 'n': at[r] -= s.cols(); break;
-      case 's': at[r] += s.cols(); break;
-      case 'e': at[r] += 1; break;
-      case 'w': at[r] -= 1; break;
-      default: FAIL("unknown event letter " << letter);
+      case 'n':
+        at[r] -= s.cols();
+        break;
+      case 's':
+        at[r] += s.cols();
+        break;
+      case 'e':
+        at[r] += 1;
+        break;
+      case 'w':
+        at[r] -= 1;
+        break;
+      default:
+        FAIL("unknown event letter " << letter);
     }
   }
   return out;

@@ -11,12 +11,12 @@
 #include "bfd/registry.hpp"
 #include "support/brute_force.hpp"
 #include "support/random_structure.hpp"
-#include "termes/compilers/exact/certificates.hpp"
 #include "termes/compilers/csp_models/dynamic_topological_order.hpp"
-#include "termes/generators/generators.hpp"
-#include "termes/model/location_graph_faces.hpp"
+#include "termes/compilers/exact/certificates.hpp"
 #include "termes/compilers/exact/sat_compiler.hpp"
+#include "termes/generators/generators.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/location_graph_faces.hpp"
 
 using namespace termes;
 using termes::testing::brute_force_map;
@@ -44,8 +44,10 @@ bool subset_satisfiable_by_enumeration(const Structure& s, const std::vector<Ind
     Map map(s);
     for (std::size_t e = 0; e < edges.size(); ++e) {
       const auto [a, b] = edges[e];
-      if ((bits >> e) & 1u) map.set_edge(a, b);
-      else map.set_edge(b, a);
+      if ((bits >> e) & 1u)
+        map.set_edge(a, b);
+      else
+        map.set_edge(b, a);
     }
     bool ok = true;
     for (Index v = 0; v < s.cell_count() && ok; ++v) {
@@ -64,7 +66,8 @@ bool subset_satisfiable_by_enumeration(const Structure& s, const std::vector<Ind
         return (incoming & direction_bit(a)) && (incoming & direction_bit(b));
       };
       ok = !both(Direction::west, Direction::east) && !both(Direction::north, Direction::south) &&
-           (s.is_start(v) ? !any_in : in_traversable) && (s.is_exit(v) ? !any_out : out_traversable);
+           (s.is_start(v) ? !any_in : in_traversable) &&
+           (s.is_exit(v) ? !any_out : out_traversable);
     }
     if (!ok) continue;
     // Acyclic: Kahn's algorithm on the whole orientation.
@@ -79,7 +82,8 @@ bool subset_satisfiable_by_enumeration(const Structure& s, const std::vector<Ind
       ready.pop_back();
       ++ordered;
       for (const Direction d : all_directions)
-        if (const Index u = s.neighbour(v, d); u != no_index && map.points(v, u) && --indegree[u] == 0)
+        if (const Index u = s.neighbour(v, d);
+            u != no_index && map.points(v, u) && --indegree[u] == 0)
           ready.push_back(u);
     }
     if (ordered == s.location_count()) return true;
@@ -100,8 +104,10 @@ TEST_CASE("sat is registered, complete, and describes its parameters", "[sat]") 
   CHECK_THROWS_WITH(run_compiler(sat(), s, options), Catch::Contains("unknown value 'sideways'"));
   options.parameters = {{"cadical", "elim=x"}};
   CHECK_THROWS_WITH(run_compiler(sat(), s, options), Catch::Contains("not a CaDiCaL option"));
-  options.parameters = {{"cadical", "elim=0,probe=0"}, {"implied", "both-ways"},
-                        {"phases", "none"}, {"configuration", "unsat"}};
+  options.parameters = {{"cadical", "elim=0,probe=0"},
+                        {"implied", "both-ways"},
+                        {"phases", "none"},
+                        {"configuration", "unsat"}};
   CHECK(run_compiler(sat(), s, options).status == CompileStatus::map);
 }
 
@@ -218,8 +224,10 @@ TEST_CASE("sat stops at its limits with undecided", "[sat]") {
   CHECK(decided.statistics.nodes > 50);
 }
 
-TEST_CASE("unbuildable without a certificate: the conflicting locations are unsatisfiable "
-          "together, and each one is needed", "[sat][explain]") {
+TEST_CASE(
+    "unbuildable without a certificate: the conflicting locations are unsatisfiable "
+    "together, and each one is needed",
+    "[sat][explain]") {
   Random random(12);
   int explained = 0, minimal = 0;
   for (int round = 0; round < 200000 && explained < 25; ++round) {

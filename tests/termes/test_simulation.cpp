@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "termes/generators/generators.hpp"
 #include "termes/construction/optimization.hpp"
 #include "termes/construction/probabilities.hpp"
 #include "termes/construction/simulation.hpp"
+#include "termes/generators/generators.hpp"
 #include "termes/io/structure_format.hpp"
 #include "termes/model/validator.hpp"
 
@@ -240,8 +240,9 @@ TEST_CASE("watching the actions changes nothing, and the actions rebuild the run
         break;
       case SimulationAction::Kind::move: {
         REQUIRE(action.from == at[r]);
-        const bool neighbours = std::any_of(all_directions.begin(), all_directions.end(),
-                                            [&](Direction d) { return s.neighbour(at[r], d) == action.to; });
+        const bool neighbours =
+            std::any_of(all_directions.begin(), all_directions.end(),
+                        [&](Direction d) { return s.neighbour(at[r], d) == action.to; });
         REQUIRE(neighbours);
         at[r] = action.to;
         break;

@@ -1,8 +1,8 @@
 // The structure text format (docs/formats.md, "Structures"): reading, writing, every error path.
 #include <catch2/catch.hpp>
 
-#include "termes/model/input_error.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/input_error.hpp"
 
 using namespace termes;
 
@@ -51,8 +51,12 @@ TEST_CASE("separators: spaces, tabs, commas and CRLF line ends", "[format]") {
 
 TEST_CASE("a UTF-8 byte order mark before the grid is skipped, and columns count after it",
           "[format]") {
-  CHECK(parse_structure("\xEF\xBB\xBF" "1S 1E\n", "x") == parse_structure("1S 1E\n", "x"));
-  const InputError e = parse_error("\xEF\xBB\xBF" "1S x 1E\n");
+  CHECK(parse_structure("\xEF\xBB\xBF"
+                        "1S 1E\n",
+                        "x") == parse_structure("1S 1E\n", "x"));
+  const InputError e = parse_error(
+      "\xEF\xBB\xBF"
+      "1S x 1E\n");
   CHECK(e.line() == 1);
   CHECK(e.column() == 4);
 }

@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include "support/ascii_picture.hpp"
-#include "termes/model/random.hpp"
 #include "termes/generators/generators.hpp"
 #include "termes/io/map_json.hpp"
 #include "termes/io/structure_format.hpp"
+#include "termes/model/random.hpp"
 #include "termes/model/validator.hpp"
 
 using namespace termes;
@@ -62,7 +62,8 @@ TEST_CASE("property 0: an edge without direction, or with both", "[validator]") 
     CHECK(violated(report) == std::vector<int>{0});
     CHECK(report.counts[0] == 1);
     CHECK(reported_at(report, Property::every_edge_directed, {1, 1}));
-    CHECK_THAT(report.lines().front(), Catch::StartsWith("property 0 at (1,1): the edge to its neighbour (1,2)"));
+    CHECK_THAT(report.lines().front(),
+               Catch::StartsWith("property 0 at (1,1): the edge to its neighbour (1,2)"));
   }
 }
 
@@ -112,7 +113,8 @@ TEST_CASE("property 2: inputs from both west and east, or north and south", "[va
   CHECK(reported_at(vertical, Property::no_opposing_inputs, {1, 1}));
 }
 
-TEST_CASE("property 3: locations that cannot reach an exit along traversable edges", "[validator]") {
+TEST_CASE("property 3: locations that cannot reach an exit along traversable edges",
+          "[validator]") {
   // (1,2) is a dead end: its only output leads to the exit but is too steep (2 -> 4).
   const auto [s, map] = parse_picture(R"(
     1S > 1 > 1
@@ -185,7 +187,8 @@ TEST_CASE("listing is capped per property but everything is counted", "[validato
   const ValidationReport report = validate_map(g.structure, empty, options);
   CHECK(report.counts[0] == 2 * 30 * 29);
   std::size_t listed_zero = 0;
-  for (const Violation& v : report.violations) listed_zero += v.property == Property::every_edge_directed;
+  for (const Violation& v : report.violations)
+    listed_zero += v.property == Property::every_edge_directed;
   CHECK(listed_zero == 5);
   CHECK_THAT(report.summary(), Catch::StartsWith("invalid map: "));
 }
@@ -276,9 +279,12 @@ TEST_CASE("the validator agrees with a naive checker on random small maps", "[va
     for_each_adjacent_pair(s, [&](Index a, Index b) {
       const auto roll = random.below(10);
       if (roll == 0) return;  // undirected
-      if (roll == 1) m.set_edge(b, a), m.set_edge(a, b);  // conflicting
-      else if (roll < 4) m.set_edge(b, a);
-      else m.set_edge(a, b);
+      if (roll == 1)
+        m.set_edge(b, a), m.set_edge(a, b);  // conflicting
+      else if (roll < 4)
+        m.set_edge(b, a);
+      else
+        m.set_edge(a, b);
     });
     const ValidationReport report = validate_map(s, m);
     const NaiveVerdict naive = naive_validate(s, m);

@@ -193,10 +193,12 @@ DisassemblyOutcome disassemble(DisassemblyState& state, Frontier& frontier,
     for (const Index p : parked) frontier.push(p);
     parked.clear();
     const unsigned discovered = around.remaining_edges();
-    const unsigned retried = options.retry == RetryPolicy::on_neighbour_removal ? around.unremoved : 0;
+    const unsigned retried =
+        options.retry == RetryPolicy::on_neighbour_removal ? around.unremoved : 0;
     for (unsigned d = 0; d < 4; ++d) {
       const Index w = around.neighbours[d];
-      if (!(discovered & (1u << d)) && !((retried & (1u << d)) && (candidate_state[w] & blocked_flag)))
+      if (!(discovered & (1u << d)) &&
+          !((retried & (1u << d)) && (candidate_state[w] & blocked_flag)))
         continue;
       if (!(candidate_state[w] & queued_flag)) push(w);
     }
@@ -232,10 +234,9 @@ CompileResult compile_by_breadth_first_disassembly(const Structure& structure,
   DisassemblyState state(structure);
   C connectivity(state);
   const DisassemblyOutcome outcome = disassemble(state, frontier, connectivity, stop, disassembly);
-  CompileResult result =
-      disassembly_result(state, outcome, stop, [&connectivity, &state](Index v) {
-        return connectivity.keeps_connected(neighbourhood(state, v));
-      });
+  CompileResult result = disassembly_result(state, outcome, stop, [&connectivity, &state](Index v) {
+    return connectivity.keeps_connected(neighbourhood(state, v));
+  });
   connectivity.add_statistics(result.statistics);
   if (removal_order) *removal_order = state.removal_order();
   return result;

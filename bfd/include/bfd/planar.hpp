@@ -44,8 +44,10 @@ class CornerSquares {
   void join_initial_faces(Unite&& unite, Present&& present_edge) const {
     const Structure& s = state_.structure();
     const std::uint32_t rows = s.rows(), cols = s.cols();
-    for (std::uint32_t c = 1; c <= cols; ++c) unite(at(0, 0), at(0, c)), unite(at(0, 0), at(rows, c));
-    for (std::uint32_t r = 1; r <= rows; ++r) unite(at(0, 0), at(r, 0)), unite(at(0, 0), at(r, cols));
+    for (std::uint32_t c = 1; c <= cols; ++c)
+      unite(at(0, 0), at(0, c)), unite(at(0, 0), at(rows, c));
+    for (std::uint32_t r = 1; r <= rows; ++r)
+      unite(at(0, 0), at(r, 0)), unite(at(0, 0), at(r, cols));
     const auto present = [&](Index a, Index b) {
       return state_.is_unremoved_location(a) && state_.is_unremoved_location(b) &&
              s.traversable(a, b);
@@ -55,12 +57,16 @@ class CornerSquares {
       for (std::uint32_t c = 0; c < cols; ++c) {
         const Index v = s.index(r, c);
         if (c + 1 < cols) {
-          if (present(v, v + 1)) present_edge();
-          else unite(at(r, c + 1), at(r + 1, c + 1));
+          if (present(v, v + 1))
+            present_edge();
+          else
+            unite(at(r, c + 1), at(r + 1, c + 1));
         }
         if (r + 1 < rows) {
-          if (present(v, v + cols)) present_edge();
-          else unite(at(r + 1, c), at(r + 1, c + 1));
+          if (present(v, v + cols))
+            present_edge();
+          else
+            unite(at(r + 1, c), at(r + 1, c + 1));
         }
       }
   }
@@ -68,7 +74,8 @@ class CornerSquares {
   // The faces (by `find`) of v's angles clockwise from north if v has k >= 2 remaining edges:
   // returns k. Returns 0 for k <= 1 (a single angle: nothing to compare or to merge).
   template <typename Find>
-  unsigned angle_faces(const RemovalNeighbourhood& v, Find&& find, std::array<Square, 4>& faces) const {
+  unsigned angle_faces(const RemovalNeighbourhood& v, Find&& find,
+                       std::array<Square, 4>& faces) const {
     const unsigned edges = v.remaining_edges();
     if ((edges & (edges - 1)) == 0) return 0;
     const std::array<Square, 4> corners = around(v.location);
@@ -120,7 +127,8 @@ class PlanarFaceConnectivity {
  private:
   using Square = CornerSquares::Square;
   unsigned angle_faces(const RemovalNeighbourhood& v, std::array<Square, 4>& faces) {
-    return squares_.angle_faces(v, [this](Square q) { return faces_.find_set(q); }, faces);
+    return squares_.angle_faces(
+        v, [this](Square q) { return faces_.find_set(q); }, faces);
   }
   // Joins the faces of squares a and b (counting faces).
   void merge(Square a, Square b);

@@ -30,13 +30,13 @@ enum class RemovalSearchEnd {
 
 struct RemovalSearchOutcome {
   RemovalSearchEnd end = RemovalSearchEnd::stopped;
-  std::vector<Index> order;         // found: exits first, the start last
-  std::uint64_t nodes = 0;          // removals tried
-  std::uint64_t dead_ends = 0;      // states with no removable location
-  std::uint64_t memo_hits = 0;      // states recognised as already failed
-  std::uint64_t safe_moves = 0;     // leaf removals taken without branching
-  std::uint64_t memo_states = 0;    // failed states remembered
-  std::size_t deepest = 0;          // most locations removed at once
+  std::vector<Index> order;       // found: exits first, the start last
+  std::uint64_t nodes = 0;        // removals tried
+  std::uint64_t dead_ends = 0;    // states with no removable location
+  std::uint64_t memo_hits = 0;    // states recognised as already failed
+  std::uint64_t safe_moves = 0;   // leaf removals taken without branching
+  std::uint64_t memo_states = 0;  // failed states remembered
+  std::size_t deepest = 0;        // most locations removed at once
 };
 
 // Breadth-first distance of every location from the start along traversable steps (~0u where

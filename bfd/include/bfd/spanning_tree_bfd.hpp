@@ -33,8 +33,8 @@ class SpanningTreeConnectivity {
 
  private:
   struct Tree {
-    std::vector<Index> parent;               // per cell; no_index for the start
-    std::vector<std::uint8_t> child_count;   // per cell
+    std::vector<Index> parent;              // per cell; no_index for the start
+    std::vector<std::uint8_t> child_count;  // per cell
   };
   // Breadth-first tree of the unremoved locations other than `excluded`, into `tree`. Returns the
   // number of locations it spans.
@@ -43,8 +43,8 @@ class SpanningTreeConnectivity {
 
   const DisassemblyState& state_;
   BreadthFirstSearcher searcher_;
-  Tree tree_;             // spans the unremoved part when tree_is_current_
-  Tree candidate_tree_;   // spans the unremoved part without candidate_for_
+  Tree tree_;            // spans the unremoved part when tree_is_current_
+  Tree candidate_tree_;  // spans the unremoved part without candidate_for_
   Index candidate_for_ = no_index;
   bool tree_is_current_ = false;
   std::uint64_t leaf_checks_ = 0;

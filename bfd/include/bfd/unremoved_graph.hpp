@@ -21,8 +21,7 @@ using UnremovedTraversableGraph = LocationGraph<UnremovedLocation, TraversableSt
 
 inline UnremovedTraversableGraph unremoved_traversable_graph(const DisassemblyState& state,
                                                              Index excluded = no_index) {
-  return UnremovedTraversableGraph(state.structure(), {&state, excluded},
-                                   {&state.structure()});
+  return UnremovedTraversableGraph(state.structure(), {&state, excluded}, {&state.structure()});
 }
 
 }  // namespace termes::bfd

@@ -41,8 +41,8 @@ struct BinaryConstraint {
   Variable x;
   Variable y;
   Form form = Form::predicate;
-  BinaryPredicate predicate;                  // form == predicate
-  std::vector<std::pair<Value, Value>> pairs; // the table forms; sorted, no duplicates
+  BinaryPredicate predicate;                   // form == predicate
+  std::vector<std::pair<Value, Value>> pairs;  // the table forms; sorted, no duplicates
 
   /// Whether (x = vx, y = vy) satisfies the constraint.
   bool allows(Value vx, Value vy) const;
@@ -59,7 +59,7 @@ enum class PropagatorWake {
 
 /// What a run of Propagator::propagate reports (Gecode's ExecStatus).
 enum class PropagationStatus {
-  failed,        ///< no solution extends the current domains (ES_FAILED)
+  failed,  ///< no solution extends the current domains (ES_FAILED)
   /// the propagator is at its fixpoint: what it removed itself cannot give it more to remove,
   /// so its own removals do not wake it again (ES_FIX)
   fixpoint,

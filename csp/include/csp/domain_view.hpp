@@ -49,9 +49,7 @@ class DomainView {
   bool contains(Variable x, Value v) const {
     const std::int64_t bit = std::int64_t{v} - base_[x.index];
     const std::uint32_t first = word_begin_[x.index];
-    if (bit < 0 || bit >= std::int64_t{word_begin_[x.index + 1] - first} * 64) {
-      return false;
-    }
+    if (bit < 0 || bit >= std::int64_t{word_begin_[x.index + 1] - first} * 64) return false;
     return (words_[first + static_cast<std::uint32_t>(bit / 64)] >> (bit % 64)) & 1U;
   }
 

@@ -53,7 +53,7 @@ enum class Branching {
 /// search explores exactly `nodes` nodes if the tree is larger); the clock is read every 64 nodes.
 struct Limits {
   std::uint64_t nodes = std::numeric_limits<std::uint64_t>::max();      ///< nodes explored
-  double seconds = std::numeric_limits<double>::infinity();            ///< wall-clock time
+  double seconds = std::numeric_limits<double>::infinity();             ///< wall-clock time
   std::uint64_t solutions = std::numeric_limits<std::uint64_t>::max();  ///< solutions found
 };
 
@@ -113,12 +113,12 @@ struct Statistics {
 
 /// Why a solve ended.
 enum class SearchStatus {
-  exhausted,           ///< the whole search tree was explored: all solutions were found
-  solution_limit,      ///< Limits::solutions reached
-  node_limit,          ///< Limits::nodes reached
-  time_limit,          ///< Limits::seconds reached
-  cancelled,           ///< SolveOptions::cancel was set
-  stopped_by_callback, ///< SolveOptions::on_solution returned false or should_stop true
+  exhausted,            ///< the whole search tree was explored: all solutions were found
+  solution_limit,       ///< Limits::solutions reached
+  node_limit,           ///< Limits::nodes reached
+  time_limit,           ///< Limits::seconds reached
+  cancelled,            ///< SolveOptions::cancel was set
+  stopped_by_callback,  ///< SolveOptions::on_solution returned false or should_stop true
 };
 
 std::string_view to_string(SearchStatus status);

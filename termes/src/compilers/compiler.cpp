@@ -14,9 +14,12 @@ namespace termes {
 
 const char* to_string(CompileStatus status) {
   switch (status) {
-    case CompileStatus::map: return "map";
-    case CompileStatus::unbuildable: return "unbuildable";
-    case CompileStatus::undecided: return "undecided";
+    case CompileStatus::map:
+      return "map";
+    case CompileStatus::unbuildable:
+      return "unbuildable";
+    case CompileStatus::undecided:
+      return "undecided";
   }
   return "?";
 }
@@ -82,9 +85,9 @@ void check_options(const Compiler& compiler, const CompileOptions& options) {
     if (option == nullptr) {
       std::vector<std::string> names;
       for (const CompilerOption& known : compiler.declared_options()) names.push_back(known.name);
-      throw std::invalid_argument(fmt::format(
-          "the compiler {} has no parameter '{}' ({})", compiler.name(), name,
-          names.empty() ? "it takes none" : "it knows " + listed(names)));
+      throw std::invalid_argument(
+          fmt::format("the compiler {} has no parameter '{}' ({})", compiler.name(), name,
+                      names.empty() ? "it takes none" : "it knows " + listed(names)));
     }
     const std::string shown = value.size() > 40 ? value.substr(0, 40) + "..." : value;
     if (!option->values.empty() &&
@@ -97,8 +100,8 @@ void check_options(const Compiler& compiler, const CompileOptions& options) {
                             option->value_noun, shown, listed(option->values)));
     if (option->values.empty() && option->check)
       if (const std::optional<std::string> expected = option->check(value))
-        throw std::invalid_argument(fmt::format("{}: {}: expected {}, got '{}'", compiler.name(),
-                                                name, *expected, shown));
+        throw std::invalid_argument(
+            fmt::format("{}: {}: expected {}, got '{}'", compiler.name(), name, *expected, shown));
   }
 }
 
@@ -161,8 +164,10 @@ bool StopCondition::should_stop(std::uint64_t nodes) {
   const auto since = now - last_look_;
   last_look_ = now;
   using std::chrono::microseconds;
-  if (since > microseconds(2000) && stride_ > 1) stride_ /= 2;
-  else if (since < microseconds(500) && stride_ < 1024) stride_ *= 2;
+  if (since > microseconds(2000) && stride_ > 1)
+    stride_ /= 2;
+  else if (since < microseconds(500) && stride_ < 1024)
+    stride_ *= 2;
   return should_stop_now(nodes);
 }
 
@@ -198,12 +203,16 @@ bool StopCondition::should_stop_now(std::uint64_t nodes) {
 
 std::string StopCondition::reason() const {
   switch (why_) {
-    case Why::time: return fmt::format("time limit of {} s reached", options_.time_limit_seconds);
-    case Why::nodes: return fmt::format("node limit of {} reached", options_.node_limit);
+    case Why::time:
+      return fmt::format("time limit of {} s reached", options_.time_limit_seconds);
+    case Why::nodes:
+      return fmt::format("node limit of {} reached", options_.node_limit);
     case Why::memory:
       return fmt::format("memory limit of {} MB reached", options_.memory_limit_kb / 1024);
-    case Why::cancelled: return "cancelled";
-    case Why::none: break;
+    case Why::cancelled:
+      return "cancelled";
+    case Why::none:
+      break;
   }
   return "no limit reached";
 }

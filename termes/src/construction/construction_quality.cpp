@@ -43,8 +43,7 @@ ConstructionQuality quality_from_visits(const Structure& structure, std::uint32_
 }  // namespace
 
 ConstructionQuality construction_quality(const TransitionGraph& graph, const Structure& structure,
-                                         std::span<const double> transition,
-                                         std::uint32_t robots) {
+                                         std::span<const double> transition, std::uint32_t robots) {
   const std::vector<double> visiting = visiting_probabilities(graph, transition);
   return quality_from_visits(structure, robots, [&](auto&& visit) {
     for (std::size_t v = 0; v < graph.node_count(); ++v) visit(graph.location(v), visiting[v]);
@@ -61,14 +60,16 @@ ConstructionQuality uniform_construction_quality(const Structure& s, const Map& 
   const LocationGraph traversable_map(s, AnyLocation{}, walkable);
   const TopologicalOrderOrCycle sorted = topological_order_or_cycle(traversable_map);
   if (!sorted.acyclic())
-    throw std::invalid_argument("uniform_construction_quality: the map has a cycle of traversable edges");
+    throw std::invalid_argument(
+        "uniform_construction_quality: the map has a cycle of traversable edges");
   const std::vector<Index>& order = sorted.order;
   std::vector<double> visiting(s.cell_count(), 0.0);
   visiting[s.start()] = 1.0;
   for (const Index v : order) {
     const DirectionMask children = traversable_map.out_directions(v);
     const double share = children != 0 ? visiting[v] / std::popcount(children) : 0.0;
-    for_each_direction(children, [&](Direction d) { visiting[traversable_map.step(v, d)] += share; });
+    for_each_direction(children,
+                       [&](Direction d) { visiting[traversable_map.step(v, d)] += share; });
   }
   return quality_from_visits(s, robots, [&](auto&& visit) {
     for (const Index v : order) visit(v, visiting[v]);
@@ -89,7 +90,8 @@ ConstructionAssessment assess_construction(const Structure& structure, const Map
   OptimizationOptions optimization;
   optimization.method = OptimizationMethod::projected_gradient;
   optimization.max_iterations = options.optimisation_iterations;
-  const OptimizationResult result = optimize_transition_probabilities(objective, uniform, optimization);
+  const OptimizationResult result =
+      optimize_transition_probabilities(objective, uniform, optimization);
   a.uniform_objective = result.initial_objective;
   a.optimised_objective = result.objective;
   a.optimised = construction_quality(graph, structure, result.transition, options.robots);
@@ -109,8 +111,7 @@ std::string describe(const ConstructionAssessment& a, const Structure& structure
         q.expected_trip_length, q.estimated_steps, q.estimated_trips / bricks,
         q.estimated_steps / bricks);
   };
-  std::string out =
-      fmt::format("construction ({} robots): uniform: {}", robots, part(a.uniform));
+  std::string out = fmt::format("construction ({} robots): uniform: {}", robots, part(a.uniform));
   if (a.optimised)
     out += fmt::format("; optimised (J {:.3g} -> {:.3g}): {}", a.uniform_objective,
                        a.optimised_objective, part(*a.optimised));

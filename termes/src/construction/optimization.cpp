@@ -12,8 +12,10 @@ namespace termes {
 
 const char* to_string(OptimizationMethod method) {
   switch (method) {
-    case OptimizationMethod::slsqp: return "slsqp";
-    case OptimizationMethod::projected_gradient: return "gradient";
+    case OptimizationMethod::slsqp:
+      return "slsqp";
+    case OptimizationMethod::projected_gradient:
+      return "gradient";
   }
   return "?";
 }
@@ -193,9 +195,15 @@ MethodOutcome run_slsqp(const VisitingObjective& objective, const TransitionProb
   double final_value = 0;
   try {
     switch (solver.optimize(x, final_value)) {
-      case nlopt::MAXEVAL_REACHED: outcome.stop_reason = "iteration limit"; break;
-      case nlopt::MAXTIME_REACHED: outcome.stop_reason = "time limit"; break;
-      default: outcome.stop_reason = "converged"; break;
+      case nlopt::MAXEVAL_REACHED:
+        outcome.stop_reason = "iteration limit";
+        break;
+      case nlopt::MAXTIME_REACHED:
+        outcome.stop_reason = "time limit";
+        break;
+      default:
+        outcome.stop_reason = "converged";
+        break;
     }
   } catch (const nlopt::roundoff_limited&) {
     // SLSQP's line search cannot make progress at this precision: x is its best point.

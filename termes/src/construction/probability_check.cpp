@@ -8,11 +8,16 @@ namespace termes {
 
 const char* describe(ProbabilityProblemKind kind) {
   switch (kind) {
-    case ProbabilityProblemKind::missing: return "missing";
-    case ProbabilityProblemKind::not_a_number: return "not a probability";
-    case ProbabilityProblemKind::zero: return "zero";
-    case ProbabilityProblemKind::wrong_sum: return "wrong sum";
-    case ProbabilityProblemKind::on_steep_edge: return "on a steep edge";
+    case ProbabilityProblemKind::missing:
+      return "missing";
+    case ProbabilityProblemKind::not_a_number:
+      return "not a probability";
+    case ProbabilityProblemKind::zero:
+      return "zero";
+    case ProbabilityProblemKind::wrong_sum:
+      return "wrong sum";
+    case ProbabilityProblemKind::on_steep_edge:
+      return "on a steep edge";
   }
   return "?";
 }
@@ -68,16 +73,16 @@ ProbabilityReport check_probabilities(const Structure& structure, const Map& map
         if (given && p != 0)
           add(ProbabilityProblemKind::on_steep_edge, i, [&] {
             return fmt::format("{} to {}, an edge robots cannot walk (heights {} and {})", p,
-                               format_cell(structure, n), structure.height(i),
-                               structure.height(n));
+                               format_cell(structure, n), structure.height(i), structure.height(n));
           });
         continue;
       }
       walkable_child = true;
       if (!given) {
         complete = false;
-        add(ProbabilityProblemKind::missing, i,
-            [&] { return fmt::format("no probability for the edge to {}", format_cell(structure, n)); });
+        add(ProbabilityProblemKind::missing, i, [&] {
+          return fmt::format("no probability for the edge to {}", format_cell(structure, n));
+        });
       } else if (!(p >= 0 && p <= 1)) {
         complete = false;
         add(ProbabilityProblemKind::not_a_number, i, [&] {
@@ -88,15 +93,15 @@ ProbabilityReport check_probabilities(const Structure& structure, const Map& map
         sum += p;
         if (p == 0)
           add(ProbabilityProblemKind::zero, i, [&] {
-            return fmt::format("0 for the edge to {}: robots never take it", format_cell(structure, n));
+            return fmt::format("0 for the edge to {}: robots never take it",
+                               format_cell(structure, n));
           });
       }
     }
     // A location with missing or broken values is reported for those, not for its sum as well.
     if (walkable_child && complete && std::abs(sum - 1.0) > options.sum_tolerance)
-      add(ProbabilityProblemKind::wrong_sum, i, [&] {
-        return fmt::format("the outgoing probabilities sum to {:.6g}, not 1", sum);
-      });
+      add(ProbabilityProblemKind::wrong_sum, i,
+          [&] { return fmt::format("the outgoing probabilities sum to {:.6g}, not 1", sum); });
   }
   return report;
 }

@@ -25,10 +25,14 @@ char move_letter(Index from, Index to, std::uint32_t cols) {
 
 char letter_of(const SimulationAction& action, std::uint32_t cols) {
   switch (action.kind) {
-    case SimulationAction::Kind::enter: return 'i';
-    case SimulationAction::Kind::attach: return 'a';
-    case SimulationAction::Kind::leave: return 'l';
-    case SimulationAction::Kind::move: return move_letter(action.from, action.to, cols);
+    case SimulationAction::Kind::enter:
+      return 'i';
+    case SimulationAction::Kind::attach:
+      return 'a';
+    case SimulationAction::Kind::leave:
+      return 'l';
+    case SimulationAction::Kind::move:
+      return move_letter(action.from, action.to, cols);
   }
   return '?';
 }

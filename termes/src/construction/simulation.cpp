@@ -1,8 +1,8 @@
 #include "termes/construction/simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <array>
+#include <chrono>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,18 +15,24 @@ namespace termes {
 
 const char* to_string(SimulationOutcome outcome) {
   switch (outcome) {
-    case SimulationOutcome::completed: return "completed";
-    case SimulationOutcome::deadlock: return "deadlock";
-    case SimulationOutcome::step_limit: return "step-limit";
-    case SimulationOutcome::time_limit: return "time-limit";
+    case SimulationOutcome::completed:
+      return "completed";
+    case SimulationOutcome::deadlock:
+      return "deadlock";
+    case SimulationOutcome::step_limit:
+      return "step-limit";
+    case SimulationOutcome::time_limit:
+      return "time-limit";
   }
   return "?";
 }
 
 const char* to_string(SpacingRule rule) {
   switch (rule) {
-    case SpacingRule::yield_to_robots_ahead: return "yield-to-robots-ahead";
-    case SpacingRule::strict: return "strict";
+    case SpacingRule::yield_to_robots_ahead:
+      return "yield-to-robots-ahead";
+    case SpacingRule::strict:
+      return "strict";
   }
   return "?";
 }
@@ -57,8 +63,13 @@ struct Robot {
 class Construction {
  public:
   Construction(const Structure& structure, const Map& map, const SimulationOptions& options)
-      : started_(std::chrono::steady_clock::now()), s_(structure), options_(options), random_(options.seed), links_(structure.cell_count()),
-        heights_(structure.cell_count(), 0), occupant_(structure.cell_count(), no_robot),
+      : started_(std::chrono::steady_clock::now()),
+        s_(structure),
+        options_(options),
+        random_(options.seed),
+        links_(structure.cell_count()),
+        heights_(structure.cell_count(), 0),
+        occupant_(structure.cell_count(), no_robot),
         robots_(options.robots) {
     for (Index i = 0; i < s_.cell_count(); ++i) {
       if (!s_.is_location(i)) continue;
@@ -131,12 +142,11 @@ class Construction {
       Links& l = links_[i];
       std::uint8_t traversable = 0;
       for (std::uint8_t k = 0; k < l.child_count; ++k) traversable += l.child_traversable[k];
-      for (std::uint8_t k = 0; k < l.child_count; ++k) {
+      for (std::uint8_t k = 0; k < l.child_count; ++k)
         if (from_map)
           l.probability[k] = map.probability(i, l.children[k]);
         else
           l.probability[k] = l.child_traversable[k] ? 1.0 / traversable : 0.0;
-      }
     }
   }
   void store_probabilities(Map& map) const {
@@ -325,7 +335,7 @@ class Construction {
         const Index child = l.children[k];
         const bool walkable = may_walk(l, robot.at, k);
         std::string& list = walkable ? ways : blocked;
-        const std::string why = !walkable              ? why_not_walkable(l, robot.at, k)
+        const std::string why = !walkable           ? why_not_walkable(l, robot.at, k)
                                 : !spaced(child, r) ? " (too close to a robot)"
                                                     : "";
         list += fmt::format("{}{}{}", list.empty() ? "" : ", ", format_cell(s_, child), why);

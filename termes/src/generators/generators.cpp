@@ -13,11 +13,16 @@ namespace termes {
 
 const char* to_string(Family f) {
   switch (f) {
-    case Family::flat: return "flat";
-    case Family::random_buildable: return "random-buildable";
-    case Family::random_unbuildable: return "random-unbuildable";
-    case Family::rafts: return "rafts";
-    case Family::terrain: return "terrain";
+    case Family::flat:
+      return "flat";
+    case Family::random_buildable:
+      return "random-buildable";
+    case Family::random_unbuildable:
+      return "random-unbuildable";
+    case Family::rafts:
+      return "rafts";
+    case Family::terrain:
+      return "terrain";
   }
   return "?";
 }
@@ -30,11 +35,16 @@ std::optional<Family> family_from_string(std::string_view name) {
 
 std::uint32_t minimum_size(Family f) {
   switch (f) {
-    case Family::flat: return 2;
-    case Family::random_buildable: return 2;
-    case Family::random_unbuildable: return 5;
-    case Family::rafts: return 5;
-    case Family::terrain: return 4;
+    case Family::flat:
+      return 2;
+    case Family::random_buildable:
+      return 2;
+    case Family::random_unbuildable:
+      return 5;
+    case Family::rafts:
+      return 5;
+    case Family::terrain:
+      return 4;
   }
   return 2;
 }
@@ -180,9 +190,9 @@ void require_size(Family f, const GeneratorOptions& o) {
     throw std::invalid_argument(
         fmt::format("--size {} is too large: at most 65536 (a grid of 2^32 cells)", o.size));
   if (f != Family::flat && f != Family::rafts && (o.max_height < 3 || o.max_height > max_height))
-    throw std::invalid_argument(fmt::format(
-        "the family {} needs --max-height between 3 and {} (got {})", to_string(f), max_height,
-        o.max_height));
+    throw std::invalid_argument(
+        fmt::format("the family {} needs --max-height between 3 and {} (got {})", to_string(f),
+                    max_height, o.max_height));
 }
 
 // Canonical frame: start (0,0), exit (n-1,n-1).
@@ -351,10 +361,14 @@ GeneratedStructure generate(Family family, const GeneratorOptions& options) {
       Map map = east_south_map(s);
       return {std::move(s), std::move(map), {}};
     }
-    case Family::random_buildable: return random_buildable(options);
-    case Family::random_unbuildable: return random_unbuildable(options);
-    case Family::rafts: return rafts(options);
-    case Family::terrain: break;  // above
+    case Family::random_buildable:
+      return random_buildable(options);
+    case Family::random_unbuildable:
+      return random_unbuildable(options);
+    case Family::rafts:
+      return rafts(options);
+    case Family::terrain:
+      break;  // above
   }
   throw std::invalid_argument("unknown family");
 }

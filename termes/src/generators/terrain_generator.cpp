@@ -29,10 +29,12 @@ Cell border_cell(std::uint32_t n, std::uint32_t p) {
 class TerrainBuilder {
  public:
   TerrainBuilder(const GeneratorOptions& options)
-      : n_(options.size), max_height_(options.max_height),
+      : n_(options.size),
+        max_height_(options.max_height),
         random_(options.seed * 0xA0761D6478BD642Full + options.size * 0x2545F4914F6CDD1Dull +
                 static_cast<std::uint64_t>(options.holes * 1e6) + options.exits),
-        s_(n_, n_), protected_(s_.cell_count(), 0) {}
+        s_(n_, n_),
+        protected_(s_.cell_count(), 0) {}
 
   Structure build(const GeneratorOptions& options) {
     for (Index i = 0; i < s_.cell_count(); ++i) s_.set_height(i, 1);
@@ -81,7 +83,8 @@ class TerrainBuilder {
       if (h > max_height_) continue;
       bool legal = true;
       for (const Direction d : all_directions)
-        if (const Index j = s_.neighbour(i, d); j != no_index && s_.height(j) + 1 < h) legal = false;
+        if (const Index j = s_.neighbour(i, d); j != no_index && s_.height(j) + 1 < h)
+          legal = false;
       if (legal) s_.set_height(i, h);
     }
   }
@@ -209,8 +212,9 @@ class TerrainBuilder {
     bool whole = true;
     const auto move = [&](std::int64_t r, std::int64_t c, std::int64_t by) {
       const bool inside = r >= 0 && c >= 0 && r < n && c < n;
-      const Index i = inside ? s_.index(static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(c))
-                             : no_index;
+      const Index i = inside
+                          ? s_.index(static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(c))
+                          : no_index;
       if (!inside || !changeable(i)) {
         whole = false;
         return;
@@ -243,7 +247,8 @@ class TerrainBuilder {
     Height low = max_height_, high = 1;
     for (std::int64_t r = std::max<std::int64_t>(0, top); r < std::min(n, top + rows); ++r)
       for (std::int64_t c = std::max<std::int64_t>(0, left); c < std::min(n, left + cols); ++c) {
-        const Height h = s_.height(s_.index(static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(c)));
+        const Height h =
+            s_.height(s_.index(static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(c)));
         if (h != 0) low = std::min(low, h), high = std::max(high, h);
       }
     const bool room_up = high + jump <= max_height_, room_down = low > jump;
@@ -315,21 +320,21 @@ class TerrainBuilder {
 
 GeneratedStructure generate_terrain(const GeneratorOptions& options) {
   if (options.size < minimum_size(Family::terrain) || options.size > 65536)
-    throw std::invalid_argument(fmt::format(
-        "the family terrain needs --size between {} and 65536 (got {})",
-        minimum_size(Family::terrain), options.size));
+    throw std::invalid_argument(
+        fmt::format("the family terrain needs --size between {} and 65536 (got {})",
+                    minimum_size(Family::terrain), options.size));
   if (options.max_height < 3 || options.max_height > max_height)
-    throw std::invalid_argument(fmt::format(
-        "the family terrain needs --max-height between 3 and {} (got {})", max_height,
-        options.max_height));
+    throw std::invalid_argument(
+        fmt::format("the family terrain needs --max-height between 3 and {} (got {})", max_height,
+                    options.max_height));
   if (!(options.holes >= 0 && options.holes <= 0.5))
     throw std::invalid_argument(
         fmt::format("--holes must be between 0 and 0.5 (got {})", options.holes));
   const std::uint32_t most_exits = std::max<std::uint32_t>(1, options.size - 2);
   if (options.exits < 1 || options.exits > most_exits)
-    throw std::invalid_argument(fmt::format(
-        "--exits must be between 1 and {} for --size {} (got {})", most_exits, options.size,
-        options.exits));
+    throw std::invalid_argument(
+        fmt::format("--exits must be between 1 and {} for --size {} (got {})", most_exits,
+                    options.size, options.exits));
   return {TerrainBuilder(options).build(options), std::nullopt, {}};
 }
 

@@ -48,7 +48,9 @@ class TrackedIterator {
     return copy;
   }
   // C++20 derives != from ==.
-  friend bool operator==(const TrackedIterator& a, const TrackedIterator& b) { return a.p_ == b.p_; }
+  friend bool operator==(const TrackedIterator& a, const TrackedIterator& b) {
+    return a.p_ == b.p_;
+  }
 
  private:
   const char* p_ = nullptr;
@@ -82,7 +84,8 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
     check_dimensions(ready_->structure.rows(), ready_->structure.cols());
     MapFile result = std::move(*ready_);
     for (const EdgeRecord& e : pending_edges_) apply_edge(result, e);
-    if (!edges_seen_) fail_at(end_offset(), "expected the field \"edges\" (a list of [r1,c1,r2,c2])");
+    if (!edges_seen_)
+      fail_at(end_offset(), "expected the field \"edges\" (a list of [r1,c1,r2,c2])");
     for (const ProbabilityRecord& p : pending_probabilities_) apply_probability(result, p);
     return result;
   }
@@ -196,15 +199,24 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
   }
   std::string expected() const {
     switch (field_) {
-      case Field::format: return "\"termes-map/1\"";
-      case Field::rows: return "the number of rows (an integer >= 1)";
-      case Field::cols: return "the number of columns (an integer >= 1)";
-      case Field::heights: return "a list of rows, each a list of heights (integers >= 0)";
-      case Field::start: return "the start cell [row, col]";
-      case Field::exits: return "a list of exit cells [row, col]";
-      case Field::edges: return "a list of edges [r1, c1, r2, c2]";
-      case Field::probabilities: return "a list of [r1, c1, r2, c2, probability]";
-      default: return "a value";
+      case Field::format:
+        return "\"termes-map/1\"";
+      case Field::rows:
+        return "the number of rows (an integer >= 1)";
+      case Field::cols:
+        return "the number of columns (an integer >= 1)";
+      case Field::heights:
+        return "a list of rows, each a list of heights (integers >= 0)";
+      case Field::start:
+        return "the start cell [row, col]";
+      case Field::exits:
+        return "a list of exit cells [row, col]";
+      case Field::edges:
+        return "a list of edges [r1, c1, r2, c2]";
+      case Field::probabilities:
+        return "a list of [r1, c1, r2, c2, probability]";
+      default:
+        return "a value";
     }
   }
 
@@ -254,7 +266,8 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
     if (depth_ == 0) return scalar_value("a number");
     const int inner = depth_ - 1;
     switch (field_) {
-      case Field::other: return true;
+      case Field::other:
+        return true;
       case Field::rows:
       case Field::cols: {
         if (inner != 0 || !is_unsigned || u == 0 || u > 0xFFFFFFFFull)
@@ -289,17 +302,22 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
         tuple_.push_back(static_cast<std::uint32_t>(u));
         return true;
       }
-      default: fail(fmt::format("expected {}, found a number", expected()));
+      default:
+        fail(fmt::format("expected {}, found a number", expected()));
     }
   }
 
   std::size_t tuple_length() const {
     switch (field_) {
       case Field::start:
-      case Field::exits: return 2;
-      case Field::edges: return 4;
-      case Field::probabilities: return 5;
-      default: return 0;
+      case Field::exits:
+        return 2;
+      case Field::edges:
+        return 4;
+      case Field::probabilities:
+        return 5;
+      default:
+        return 0;
     }
   }
 
@@ -311,7 +329,8 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
   void finish_element() {
     if (field_ == Field::heights) {
       const std::size_t length = heights_.size() - row_begin_;
-      if (!structure_known_width_) width_of_heights_ = length;
+      if (!structure_known_width_)
+        width_of_heights_ = length;
       else if (length != width_of_heights_)
         fail_at(tuple_offset_, fmt::format("this row has {} heights, the first row has {}", length,
                                            width_of_heights_));
@@ -319,15 +338,17 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
       return;
     }
     if (tuple_.size() != tuple_length())
-      fail_at(tuple_offset_, fmt::format("expected {} numbers in each element of {}",
-                                         tuple_length(), expected()));
+      fail_at(tuple_offset_,
+              fmt::format("expected {} numbers in each element of {}", tuple_length(), expected()));
     if (field_ == Field::exits) exits_.push_back({Cell{tuple_[0], tuple_[1]}, tuple_offset_});
     if (field_ == Field::edges) {
       const EdgeRecord edge{{tuple_[0], tuple_[1], tuple_[2], tuple_[3]}, tuple_offset_};
       // Files written by termes give the structure first: then edges go straight into the map.
       if (!ready_ && structure_complete()) start_map();
-      if (ready_) apply_edge(*ready_, edge);
-      else pending_edges_.push_back(edge);
+      if (ready_)
+        apply_edge(*ready_, edge);
+      else
+        pending_edges_.push_back(edge);
     }
     if (field_ == Field::probabilities)
       pending_probabilities_.push_back(
@@ -342,7 +363,8 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
   }
   void check_dimensions(std::uint32_t rows, std::uint32_t cols) const {
     if (rows_ && *rows_ != rows)
-      fail_at(rows_offset_, fmt::format("\"rows\" is {} but \"heights\" has {} rows", *rows_, rows));
+      fail_at(rows_offset_,
+              fmt::format("\"rows\" is {} but \"heights\" has {} rows", *rows_, rows));
     if (cols_ && *cols_ != cols)
       fail_at(cols_offset_,
               fmt::format("\"cols\" is {} but \"heights\" has {} columns", *cols_, cols));
@@ -362,14 +384,15 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
     for (Index i = 0; i < heights_.size(); ++i) s.set_height(i, heights_[i]);
     const auto location = [&](Cell c, std::size_t at, const char* what) {
       if (!s.in_grid(c.row, c.col) || !s.is_location(s.index(c)))
-        fail_at(at, fmt::format("the {} {} is not a location of the structure", what,
-                                format_cell(c)));
+        fail_at(at,
+                fmt::format("the {} {} is not a location of the structure", what, format_cell(c)));
       return s.index(c);
     };
     s.set_start(location(*start_, start_offset_, "start"));
     for (const auto& [cell, at] : exits_) {
       const Index e = location(cell, at, "exit");
-      if (s.is_start(e)) fail_at(at, fmt::format("the exit {} is also the start", format_cell(cell)));
+      if (s.is_start(e))
+        fail_at(at, fmt::format("the exit {} is also the start", format_cell(cell)));
       s.add_exit(e);
     }
     return s;
@@ -399,9 +422,9 @@ class MapSaxReader : public nlohmann::json_sax<Json> {
   void apply_probability(MapFile& file, const ProbabilityRecord& p) const {
     const auto [from, to] = edge_cells(file.structure, p.cells, p.offset);
     if (!file.map.points(from, to))
-      fail_at(p.offset, fmt::format("probability for {} -> {}, but the map has no such edge",
-                                    format_cell(file.structure, from),
-                                    format_cell(file.structure, to)));
+      fail_at(p.offset,
+              fmt::format("probability for {} -> {}, but the map has no such edge",
+                          format_cell(file.structure, from), format_cell(file.structure, to)));
     file.map.set_probability(from, to, p.probability);
   }
 
@@ -451,8 +474,7 @@ void require_same_structure(const MapFile& file, const Structure& expected,
                             const std::string& name) {
   const Structure& got = file.structure;
   const auto mismatch = [&](const std::string& what) {
-    throw InputError(name, 1, 1,
-                     "the map was made for a different structure: " + what);
+    throw InputError(name, 1, 1, "the map was made for a different structure: " + what);
   };
   if (got.rows() != expected.rows() || got.cols() != expected.cols())
     mismatch(fmt::format("it has {} x {} cells, the structure {} x {}", got.rows(), got.cols(),
@@ -479,9 +501,10 @@ void emit_map_json(const Structure& s, const Map& map, const nlohmann::json& ext
     buf.clear();
   };
   const auto cell = [&](Index i) { return s.cell(i); };
-  fmt::format_to(std::back_inserter(buf),
-                 "{{ \"format\": \"termes-map/1\",\n  \"rows\": {}, \"cols\": {},\n  \"heights\": [",
-                 s.rows(), s.cols());
+  fmt::format_to(
+      std::back_inserter(buf),
+      "{{ \"format\": \"termes-map/1\",\n  \"rows\": {}, \"cols\": {},\n  \"heights\": [", s.rows(),
+      s.cols());
   for (std::uint32_t r = 0; r < s.rows(); ++r) {
     buf.append(std::string_view(r == 0 ? "[" : ",\n    ["));
     for (std::uint32_t c = 0; c < s.cols(); ++c) {
@@ -552,9 +575,11 @@ void emit_map_json(const Structure& s, const Map& map, const nlohmann::json& ext
 
 void write_map_json(std::ostream& out, const Structure& s, const Map& map,
                     const nlohmann::json& extra) {
-  emit_map_json(s, map, extra, [&](std::string_view chunk) {
-    out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-  });
+  emit_map_json(
+      s, map, extra,
+      [&](std::string_view chunk) {
+        out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+      });
 }
 
 std::string format_map_json(const Structure& s, const Map& map, const nlohmann::json& extra) {

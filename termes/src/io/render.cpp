@@ -26,11 +26,20 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (const char ch : text) {
     switch (ch) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -121,8 +130,8 @@ std::string cell_sample(const char* fill, const char* stroke, int stroke_width) 
 
 std::string line_sample(const char* stroke, double width, const char* dashes, const char* marker) {
   return fmt::format(
-      "<line x1=\"0\" y1=\"6\" x2=\"15\" y2=\"6\" stroke=\"{}\" stroke-width=\"{}\"{}{}/>",
-      stroke, width, *dashes ? fmt::format(" stroke-dasharray=\"{}\"", dashes) : "",
+      "<line x1=\"0\" y1=\"6\" x2=\"15\" y2=\"6\" stroke=\"{}\" stroke-width=\"{}\"{}{}/>", stroke,
+      width, *dashes ? fmt::format(" stroke-dasharray=\"{}\"", dashes) : "",
       *marker ? fmt::format(" marker-end=\"url(#{})\"", marker) : "");
 }
 
@@ -210,8 +219,10 @@ std::string render_svg(const Structure& s, const RenderOptions& options) {
   for (Index i = 0; i < s.cell_count(); ++i) {
     if (!s.is_location(i)) continue;
     const int grey = grey_of(s.height(i));
-    const char* stroke = s.is_start(i) ? "#1e8449" : s.is_exit(i) ? "#c0392b"
-                         : highlighted.count(i) ? "#e67e22" : "#888888";
+    const char* stroke = s.is_start(i)          ? "#1e8449"
+                         : s.is_exit(i)         ? "#c0392b"
+                         : highlighted.count(i) ? "#e67e22"
+                                                : "#888888";
     const int stroke_width = (s.is_start(i) || s.is_exit(i) || highlighted.count(i)) ? 3 : 1;
     out += fmt::format(
         "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"rgb({},{},{})\" stroke=\"{}\" "
@@ -253,15 +264,16 @@ std::string render_svg(const Structure& s, const RenderOptions& options) {
     out += fmt::format(
         "<line class=\"{}\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" "
         "stroke-width=\"{}\"{} marker-end=\"url(#{})\"/>\n",
-        steep ? "steep" : "step", x1, y1, x2, y2, steep ? "#c0392b" : "#1f4e99", steep ? "1.2" : "2",
-        steep ? " stroke-dasharray=\"3,2\"" : "", steep ? "steep-arrow" : "arrow");
+        steep ? "steep" : "step", x1, y1, x2, y2, steep ? "#c0392b" : "#1f4e99",
+        steep ? "1.2" : "2", steep ? " stroke-dasharray=\"3,2\"" : "",
+        steep ? "steep-arrow" : "arrow");
   });
   out += "<g class=\"legend\" font-size=\"11\" fill=\"#444\">\n";
   for (std::size_t k = 0; k < legend.size(); ++k) {
     const int y = legend_top + static_cast<int>(k) * legend_line;
-    out += fmt::format("<g transform=\"translate({},{})\">{}</g><text x=\"{}\" y=\"{}\">{}</text>\n",
-                       margin, y, legend[k].sample, margin + 22, y + 10,
-                       xml_escape(legend[k].label));
+    out +=
+        fmt::format("<g transform=\"translate({},{})\">{}</g><text x=\"{}\" y=\"{}\">{}</text>\n",
+                    margin, y, legend[k].sample, margin + 22, y + 10, xml_escape(legend[k].label));
   }
   out += "</g>\n</svg>\n";
   return out;

@@ -82,10 +82,14 @@ class Projection {
 // The grid step from a cell to its neighbour in direction d.
 std::array<double, 2> step_of(Direction d) {
   switch (d) {
-    case Direction::north: return {-1, 0};
-    case Direction::east: return {0, 1};
-    case Direction::south: return {1, 0};
-    case Direction::west: return {0, -1};
+    case Direction::north:
+      return {-1, 0};
+    case Direction::east:
+      return {0, 1};
+    case Direction::south:
+      return {1, 0};
+    case Direction::west:
+      return {0, -1};
   }
   return {0, 0};
 }

@@ -103,9 +103,12 @@ class StructureParser {
     Token result;
     if (token.size() == digits + 1) {
       const char marker = token[digits];
-      if (marker == 'S' || marker == 's') result.role = Role::start;
-      else if (marker == 'E' || marker == 'e') result.role = Role::exit;
-      else expected();
+      if (marker == 'S' || marker == 's')
+        result.role = Role::start;
+      else if (marker == 'E' || marker == 'e')
+        result.role = Role::exit;
+      else
+        expected();
     }
     std::uint64_t value = 0;
     for (std::size_t i = 0; i < digits; ++i) {
@@ -118,8 +121,7 @@ class StructureParser {
     if (value == 0 && result.role != Role::none)
       fail(line, column,
            fmt::format("'{}': a {} must be a location with a height of at least 1",
-                       printable_excerpt(token),
-                       result.role == Role::start ? "start" : "exit"));
+                       printable_excerpt(token), result.role == Role::start ? "start" : "exit"));
     result.height = static_cast<Height>(value);
     return result;
   }
@@ -157,17 +159,16 @@ class StructureParser {
       const std::size_t begin = row_begins_[r];
       const std::size_t end = r + 1 < row_begins_.size() ? row_begins_[r + 1] : heights_.size();
       if (end - begin < cols_ && options_.warnings != nullptr && ++short_rows <= 10)
-        options_.warnings->push_back(fmt::format(
-            "{}:{}: row {} has {} of {} columns; padded with holes", file_, row_lines_[r], r + 1,
-            end - begin, cols_));
+        options_.warnings->push_back(
+            fmt::format("{}:{}: row {} has {} of {} columns; padded with holes", file_,
+                        row_lines_[r], r + 1, end - begin, cols_));
       for (std::size_t k = begin; k < end; ++k)
         structure.set_height(static_cast<Index>(r * cols_ + (k - begin)), heights_[k]);
     }
     if (short_rows > 10 && options_.warnings != nullptr)
       options_.warnings->push_back(
           fmt::format("{}: {} more short rows padded with holes", file_, short_rows - 10));
-    if (!start_)
-      fail(end_line, 1, "expected a start: mark exactly one location with S, e.g. '1S'");
+    if (!start_) fail(end_line, 1, "expected a start: mark exactly one location with S, e.g. '1S'");
     if (exits_.empty())
       fail(end_line, 1, "expected an exit: mark at least one location with E, e.g. '1E'");
     structure.set_start(grid_index(*start_));
@@ -177,7 +178,7 @@ class StructureParser {
 
   std::string_view text_;
   const std::string& file_;
-  std::vector<Height> heights_;          // all tokens, row after row
+  std::vector<Height> heights_;  // all tokens, row after row
   const StructureReadOptions& options_;
   std::vector<std::size_t> row_begins_;  // where each row starts in heights_
   std::vector<std::size_t> row_lines_;   // the line of each row

@@ -1,14 +1,14 @@
 #include "termes/model/input_error.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <system_error>
-#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <sstream>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -24,7 +24,10 @@ std::string format_location(const std::string& file, std::size_t line, std::size
 
 InputError::InputError(std::string file, std::size_t line, std::size_t column, std::string message)
     : std::runtime_error(format_location(file, line, column, message)),
-      file_(std::move(file)), line_(line), column_(column), message_(std::move(message)) {}
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      message_(std::move(message)) {}
 
 TextPosition position_of_offset(std::string_view text, std::size_t offset) {
   TextPosition pos;
@@ -61,8 +64,10 @@ std::string printable_excerpt(std::string_view text, std::size_t max_chars) {
   const std::size_t shown = std::min(text.size(), max_chars);
   for (std::size_t i = 0; i < shown; ++i) {
     const auto byte = static_cast<unsigned char>(text[i]);
-    if (byte < 0x20 || byte >= 0x7f) out += fmt::format("\\x{:02x}", byte);
-    else out += static_cast<char>(byte);
+    if (byte < 0x20 || byte >= 0x7f)
+      out += fmt::format("\\x{:02x}", byte);
+    else
+      out += static_cast<char>(byte);
   }
   if (shown < text.size()) out += fmt::format("... ({} bytes)", text.size());
   return out;

@@ -23,10 +23,14 @@ LocationEdges::LocationEdges(const Structure& s)
 
 LocationEdges::Id LocationEdges::toward(Index i, Direction d) const {
   switch (d) {
-    case Direction::north: return i >= cols_ ? south_[i - cols_] : none;
-    case Direction::east: return east_[i];
-    case Direction::south: return south_[i];
-    case Direction::west: return i % cols_ != 0 ? east_[i - 1] : none;
+    case Direction::north:
+      return i >= cols_ ? south_[i - cols_] : none;
+    case Direction::east:
+      return east_[i];
+    case Direction::south:
+      return south_[i];
+    case Direction::west:
+      return i % cols_ != 0 ? east_[i - 1] : none;
   }
   return none;
 }
@@ -66,7 +70,8 @@ LocationGraphFaces::LocationGraphFaces(const Structure& s, const LocationEdges& 
                              : (horizontal ? Direction::east : Direction::south);
     for (int turn = 0; turn < 4; ++turn) {
       back = static_cast<Direction>((static_cast<unsigned>(back) + 3u) & 3u);
-      if (const LocationEdges::Id e = edges.toward(v, back); e != LocationEdges::none && included(e))
+      if (const LocationEdges::Id e = edges.toward(v, back);
+          e != LocationEdges::none && included(e))
         return dart_from(back, e);
     }
     return reverse(d);  // unreachable: the edge of d itself is found at the fourth turn
@@ -86,13 +91,15 @@ LocationGraphFaces::LocationGraphFaces(const Structure& s, const LocationEdges& 
   }
   // The first location in row-major order has no location north or west of it. Travelling
   // south from it (or east, if it has no south edge), the unbounded region lies on the right.
-  const auto first = std::find_if(s.heights().begin(), s.heights().end(),
-                                  [](Height h) { return h != 0; });
+  const auto first =
+      std::find_if(s.heights().begin(), s.heights().end(), [](Height h) { return h != 0; });
   if (first == s.heights().end()) return;
   const auto v = static_cast<Index>(first - s.heights().begin());
   const auto south = edges.south(v), east = edges.east(v);
-  if (south != LocationEdges::none && included(south)) outer_ = face_of_dart_[forward_dart(south)];
-  else if (east != LocationEdges::none && included(east)) outer_ = face_of_dart_[forward_dart(east)];
+  if (south != LocationEdges::none && included(south))
+    outer_ = face_of_dart_[forward_dart(south)];
+  else if (east != LocationEdges::none && included(east))
+    outer_ = face_of_dart_[forward_dart(east)];
 }
 
 bool on_outer_face(const LocationGraphFaces& faces, Index v) {

@@ -20,7 +20,8 @@ Map::Slot Map::slot_of(Index from, Index to) const {
 void Map::store(Slot s, EdgeState state) {
   std::uint8_t& byte = bits_[s.slot >> 1];
   const unsigned shift = (s.slot & 1u) * 2;
-  byte = static_cast<std::uint8_t>((byte & ~(3u << shift)) | (static_cast<unsigned>(state) << shift));
+  byte =
+      static_cast<std::uint8_t>((byte & ~(3u << shift)) | (static_cast<unsigned>(state) << shift));
 }
 
 void Map::set_edge(Index from, Index to) {

@@ -1,22 +1,27 @@
 #include "termes/model/structure.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace termes {
 
 const char* to_string(Direction d) {
   switch (d) {
-    case Direction::north: return "north";
-    case Direction::east: return "east";
-    case Direction::south: return "south";
-    case Direction::west: return "west";
+    case Direction::north:
+      return "north";
+    case Direction::east:
+      return "east";
+    case Direction::south:
+      return "south";
+    case Direction::west:
+      return "west";
   }
   return "?";
 }
 
 Structure::Structure(std::uint32_t rows, std::uint32_t cols)
-    : rows_(rows), cols_(cols),
+    : rows_(rows),
+      cols_(cols),
       heights_(static_cast<std::size_t>(rows) * cols, 0),
       roles_(static_cast<std::size_t>(rows) * cols, 0) {}
 

@@ -1,8 +1,8 @@
 #include "termes/model/validator.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <bit>
-#include <fmt/format.h>
 
 #include "termes/model/grid.hpp"
 
@@ -10,12 +10,18 @@ namespace termes {
 
 const char* describe(Property p) {
   switch (p) {
-    case Property::every_edge_directed: return "every pair of neighbours has exactly one direction";
-    case Property::acyclic: return "no directed cycle";
-    case Property::no_opposing_inputs: return "no inputs from opposite sides";
-    case Property::reaches_exit: return "every location reaches an exit";
-    case Property::reached_from_start: return "the start reaches every location";
-    case Property::start_and_exit_roles: return "the start only sends, exits only receive";
+    case Property::every_edge_directed:
+      return "every pair of neighbours has exactly one direction";
+    case Property::acyclic:
+      return "no directed cycle";
+    case Property::no_opposing_inputs:
+      return "no inputs from opposite sides";
+    case Property::reaches_exit:
+      return "every location reaches an exit";
+    case Property::reached_from_start:
+      return "the start reaches every location";
+    case Property::start_and_exit_roles:
+      return "the start only sends, exits only receive";
   }
   return "?";
 }
@@ -55,14 +61,16 @@ namespace {
 // of neighbours without exactly one direction: one pass over the map's packed edge states, so
 // that the checks below touch one byte per cell and neighbour.
 struct EdgeMasks {
-  std::vector<DirectionMask> out, in, steps;  // bit d set: the edge towards Direction d
+  std::vector<DirectionMask> out, in, steps;        // bit d set: the edge towards Direction d
   std::vector<std::pair<Index, Index>> undirected;  // (west or north cell, its neighbour)
 };
 
 EdgeMasks edge_masks(const Structure& s, const Map& map) {
   const std::size_t n = s.cell_count();
-  EdgeMasks m{std::vector<DirectionMask>(n, 0), std::vector<DirectionMask>(n, 0),
-              std::vector<DirectionMask>(n, 0), {}};
+  EdgeMasks m{std::vector<DirectionMask>(n, 0),
+              std::vector<DirectionMask>(n, 0),
+              std::vector<DirectionMask>(n, 0),
+              {}};
   // a is west or north of b; with a single column, b == a + 1 is the south neighbour.
   const bool has_east_neighbours = s.cols() > 1;
   for_each_adjacent_pair(s, [&](Index a, Index b) {
@@ -70,10 +78,14 @@ EdgeMasks edge_masks(const Structure& s, const Map& map) {
     const EdgeState state = horizontal ? map.east_state(a) : map.south_state(a);
     const Direction a_to_b = horizontal ? Direction::east : Direction::south;
     const Direction b_to_a = opposite(a_to_b);
-    if (state == EdgeState::forward) m.out[a] |= direction_bit(a_to_b), m.in[b] |= direction_bit(b_to_a);
-    else if (state == EdgeState::backward) m.out[b] |= direction_bit(b_to_a), m.in[a] |= direction_bit(a_to_b);
-    else m.undirected.emplace_back(a, b);
-    if (s.traversable(a, b)) m.steps[a] |= direction_bit(a_to_b), m.steps[b] |= direction_bit(b_to_a);
+    if (state == EdgeState::forward)
+      m.out[a] |= direction_bit(a_to_b), m.in[b] |= direction_bit(b_to_a);
+    else if (state == EdgeState::backward)
+      m.out[b] |= direction_bit(b_to_a), m.in[a] |= direction_bit(a_to_b);
+    else
+      m.undirected.emplace_back(a, b);
+    if (s.traversable(a, b))
+      m.steps[a] |= direction_bit(a_to_b), m.steps[b] |= direction_bit(b_to_a);
   });
   return m;
 }
@@ -86,7 +98,10 @@ auto mask_of(const std::vector<DirectionMask>& masks) {
 class Validator {
  public:
   Validator(const Structure& s, const Map& m, const ValidationOptions& o)
-      : s_(s), map_(m), options_(o), n_(static_cast<Index>(s.cell_count())),
+      : s_(s),
+        map_(m),
+        options_(o),
+        n_(static_cast<Index>(s.cell_count())),
         masks_(edge_masks(s, m)) {}
 
   ValidationReport run() {
@@ -96,8 +111,9 @@ class Validator {
     check_reaches_exit();
     check_reached_from_start();
     check_roles();
-    std::stable_sort(report_.violations.begin(), report_.violations.end(),
-                     [](const Violation& a, const Violation& b) { return a.property < b.property; });
+    std::stable_sort(
+        report_.violations.begin(), report_.violations.end(),
+        [](const Violation& a, const Violation& b) { return a.property < b.property; });
     return std::move(report_);
   }
 
@@ -115,17 +131,19 @@ class Validator {
   void check_every_edge_directed() {
     for (const auto& [a, b] : masks_.undirected)
       add(Property::every_edge_directed, {a, b},
-          fmt::format("the edge to its neighbour {} {}", at(b),
-                      map_.is_conflicting(a, b) ? "is given in both directions"
-                                                : "has no direction"));
+          fmt::format(
+              "the edge to its neighbour {} {}", at(b),
+              map_.is_conflicting(a, b) ? "is given in both directions" : "has no direction"));
   }
 
   // Kahn's algorithm and one cycle, over all directed edges (grid.hpp). The ready locations
   // are kept on a stack, for the memory locality explained at reachable_from: only the cycle and
   // the number of locations on or behind cycles are reported, not the order.
   void check_acyclic() {
-    const auto all_edges = LocationGraph(s_, AnyLocation{}, EdgesByMask{mask_of(masks_.out), mask_of(masks_.in)});
-    const TopologicalOrderOrCycle sorted = topological_order_or_cycle(all_edges, ReadyOrder::last_in_first_out);
+    const auto all_edges =
+        LocationGraph(s_, AnyLocation{}, EdgesByMask{mask_of(masks_.out), mask_of(masks_.in)});
+    const TopologicalOrderOrCycle sorted =
+        topological_order_or_cycle(all_edges, ReadyOrder::last_in_first_out);
     if (sorted.acyclic()) return;
     const std::vector<Index>& cycle = sorted.cycle;
     const std::size_t ordered = sorted.order.size();
@@ -134,12 +152,15 @@ class Validator {
     text += at(cycle.front());
     const std::size_t stuck = s_.location_count() - ordered;
     add(Property::acyclic, cycle,
-        fmt::format("directed cycle {} ({} location{} lie on or behind cycles)", text, stuck, stuck == 1 ? "" : "s"));
+        fmt::format("directed cycle {} ({} location{} lie on or behind cycles)", text, stuck,
+                    stuck == 1 ? "" : "s"));
   }
 
   void check_no_opposing_inputs() {
-    constexpr DirectionMask west_east = direction_bit(Direction::west) | direction_bit(Direction::east),
-                            north_south = direction_bit(Direction::north) | direction_bit(Direction::south);
+    constexpr DirectionMask west_east =
+                                direction_bit(Direction::west) | direction_bit(Direction::east),
+                            north_south =
+                                direction_bit(Direction::north) | direction_bit(Direction::south);
     for (Index i = 0; i < n_; ++i) {
       const DirectionMask in = masks_.in[i];
       if ((in & west_east) != west_east && (in & north_south) != north_south) continue;
@@ -155,14 +176,18 @@ class Validator {
 
   // Search along traversable directed edges, forwards from the start or backwards from all
   // exits. Returns the visited flags.
-  std::vector<std::uint8_t> traversable_search(std::span<const Index> sources, bool backwards) const {
+  std::vector<std::uint8_t> traversable_search(std::span<const Index> sources,
+                                               bool backwards) const {
     const auto along = [this](const std::vector<DirectionMask>& edges) {
-      return [this, &edges](Index v) { return static_cast<DirectionMask>(masks_.steps[v] & edges[v]); };
+      return [this, &edges](Index v) {
+        return static_cast<DirectionMask>(masks_.steps[v] & edges[v]);
+      };
     };
     const auto& forward = masks_.out;
     const auto& backward = masks_.in;
-    return reachable_from(LocationGraph(s_, AnyLocation{}, backwards ? EdgesByMask{along(backward), along(forward)}
-                                                                     : EdgesByMask{along(forward), along(backward)}),
+    return reachable_from(LocationGraph(s_, AnyLocation{},
+                                        backwards ? EdgesByMask{along(backward), along(forward)}
+                                                  : EdgesByMask{along(forward), along(backward)}),
                           sources);
   }
 
@@ -180,8 +205,7 @@ class Validator {
     for (Index i = 0; i < n_; ++i)
       if (s_.is_location(i) && !seen[i])
         add(Property::reached_from_start, {i},
-            fmt::format("not reachable from the start {} along traversable edges",
-                        at(s_.start())));
+            fmt::format("not reachable from the start {} along traversable edges", at(s_.start())));
   }
 
   void check_roles() {
@@ -189,14 +213,12 @@ class Validator {
     for (const Direction d : all_directions)
       if (map_.incoming(s_, st, d))
         add(Property::start_and_exit_roles, {st, s_.neighbour(st, d)},
-            fmt::format("the start has an incoming edge from {}",
-                        at(s_.neighbour(st, d))));
+            fmt::format("the start has an incoming edge from {}", at(s_.neighbour(st, d))));
     for (const Index e : s_.exits())
       for (const Direction d : all_directions)
         if (map_.outgoing(s_, e, d))
           add(Property::start_and_exit_roles, {e, s_.neighbour(e, d)},
-              fmt::format("the exit has an outgoing edge to {}",
-                          at(s_.neighbour(e, d))));
+              fmt::format("the exit has an outgoing edge to {}", at(s_.neighbour(e, d))));
   }
 
   // The neighbour of u in direction d, which the masks say exists.

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
-#include <span>
 #include <chrono>
+#include <limits>
 #include <memory>
+#include <span>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -20,18 +20,24 @@ namespace termes {
 
 const char* to_string(HeightChangeDirection direction) {
   switch (direction) {
-    case HeightChangeDirection::raise: return "raise";
-    case HeightChangeDirection::lower: return "lower";
-    case HeightChangeDirection::any: return "any";
+    case HeightChangeDirection::raise:
+      return "raise";
+    case HeightChangeDirection::lower:
+      return "lower";
+    case HeightChangeDirection::any:
+      return "any";
   }
   return "?";
 }
 
 const char* to_string(RepairStatus status) {
   switch (status) {
-    case RepairStatus::repaired: return "repaired";
-    case RepairStatus::none_within_limit: return "none-within-limit";
-    case RepairStatus::undecided: return "undecided";
+    case RepairStatus::repaired:
+      return "repaired";
+    case RepairStatus::none_within_limit:
+      return "none-within-limit";
+    case RepairStatus::undecided:
+      return "undecided";
   }
   return "?";
 }
@@ -69,9 +75,9 @@ std::vector<Height> candidate_heights(const Structure& structure, Index v,
 
 std::vector<HeightChange> height_changes(const Structure& original, const Structure& changed) {
   if (original.rows() != changed.rows() || original.cols() != changed.cols())
-    throw std::invalid_argument(fmt::format(
-        "the structures have different grids: {} x {} and {} x {}", original.rows(),
-        original.cols(), changed.rows(), changed.cols()));
+    throw std::invalid_argument(
+        fmt::format("the structures have different grids: {} x {} and {} x {}", original.rows(),
+                    original.cols(), changed.rows(), changed.cols()));
   std::vector<HeightChange> changes;
   for (Index v = 0; v < original.cell_count(); ++v)
     if (original.height(v) != changed.height(v))
@@ -228,9 +234,7 @@ class RepairFormula {
   }
 
   // Whether two chosen heights make an edge traversable (0: a removed location, no edge).
-  static bool close(Height a, Height b) {
-    return a != 0 && b != 0 && (a > b ? a - b : b - a) <= 1;
-  }
+  static bool close(Height a, Height b) { return a != 0 && b != 0 && (a > b ? a - b : b - a) <= 1; }
 
   // The literal "the edge e is traversable and points from `from` to its other end", with the
   // clauses that give it that meaning in one direction (it implies both), or 0 if e is never
@@ -261,10 +265,11 @@ class RepairFormula {
     const Index a = encoding_.edges().first(e), b = encoding_.edges().second(e);
     bool some = false, all = true;
     for (const Height ha : candidates_[a])
-      for (const Height hb : candidates_[b]) {
-        if (close(ha, hb)) some = true;
-        else all = false;
-      }
+      for (const Height hb : candidates_[b])
+        if (close(ha, hb))
+          some = true;
+        else
+          all = false;
     if (!some) return t = never;
     if (all) return t = always;
     t = next_variable_++;
@@ -277,8 +282,10 @@ class RepairFormula {
         for (std::size_t j = 0; j < candidates_[there].size(); ++j)
           if (close(candidates_[here][k], candidates_[there][j])) {
             const Literal h = height_literal(there, j);
-            if (h == 0) satisfied = true;
-            else clause.push_back(h);
+            if (h == 0)
+              satisfied = true;
+            else
+              clause.push_back(h);
           }
         if (!satisfied) add(clause);
       }
@@ -328,8 +335,8 @@ class RepairFormula {
   std::unique_ptr<SatSolver> solver_;
   int next_variable_ = 0;
   std::vector<int> first_height_variable_;  // per cell; 0 for a fixed location
-  std::vector<Literal> edge_literal_;        // per edge: never, always, a variable or unset
-  std::vector<Literal> dart_literal_;        // per dart: "traversable and points this way", or 0
+  std::vector<Literal> edge_literal_;       // per edge: never, always, a variable or unset
+  std::vector<Literal> dart_literal_;       // per dart: "traversable and points this way", or 0
   std::vector<Literal> unchanged_;
   std::uint64_t extra_clauses_ = 0;
   bool written_ = false;
@@ -338,9 +345,8 @@ class RepairFormula {
 // Whether the location graph (all neighbouring pairs, steep ones too) is connected: the faces
 // of the encoding need that, and heights cannot join its components.
 bool location_graph_connected(const Structure& structure) {
-  return BreadthFirstSearcher(structure.cell_count()).search(LocationGraph(structure),
-                                                             structure.start()) ==
-         structure.location_count();
+  return BreadthFirstSearcher(structure.cell_count())
+             .search(LocationGraph(structure), structure.start()) == structure.location_count();
 }
 
 }  // namespace
@@ -408,8 +414,8 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
   };
   const auto stopped = [&](const std::string& where) {
     result.status = RepairStatus::undecided;
-    result.reason = fmt::format("{} {}; no repair with fewer than {} changes exists", clock.reason(),
-                                where, result.lower_bound);
+    result.reason = fmt::format("{} {}; no repair with fewer than {} changes exists",
+                                clock.reason(), where, result.lower_bound);
     record();
     return result;
   };
@@ -452,9 +458,9 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
   for (;;) {
     if (options.max_changes && result.lower_bound > *options.max_changes) {
       result.status = RepairStatus::none_within_limit;
-      result.reason = fmt::format("no repair with at most {} change{} exists ({})",
-                                  *options.max_changes, *options.max_changes == 1 ? "" : "s",
-                                  candidates_named);
+      result.reason =
+          fmt::format("no repair with at most {} change{} exists ({})", *options.max_changes,
+                      *options.max_changes == 1 ? "" : "s", candidates_named);
       record();
       return result;
     }
@@ -470,7 +476,8 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
         more_than = formula->add_counter(changed, cap);
         ++counters;
       }
-      if (result.lower_bound < more_than.size()) assumptions.push_back(-more_than[result.lower_bound]);
+      if (result.lower_bound < more_than.size())
+        assumptions.push_back(-more_than[result.lower_bound]);
     }
     ++solve_calls;
     const SatSolver::Outcome outcome = solver.solve(assumptions);
@@ -532,13 +539,16 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
       }
     const ValidationReport report = validate_map(repaired, map);
     if (!report.valid())
-      throw std::logic_error("repair: the formula's model is not a valid map of the repaired "
-                             "structure: " + report.lines(1).front());
+      throw std::logic_error(
+          "repair: the formula's model is not a valid map of the repaired "
+          "structure: " +
+          report.lines(1).front());
     result.changes = height_changes(structure, repaired);
     if (result.changes.size() != result.lower_bound)
       throw std::logic_error(fmt::format(
           "repair: {} changes found where fewer than {} were proved impossible and at most {} "
-          "allowed", result.changes.size(), result.lower_bound, result.lower_bound));
+          "allowed",
+          result.changes.size(), result.lower_bound, result.lower_bound));
     record();
     formula.reset();  // its memory, before exact runs
 
@@ -556,14 +566,19 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     if (checked.status == CompileStatus::unbuildable)
       throw std::logic_error(fmt::format(
           "repair: {} proved the repaired structure unbuildable, yet the validator accepted "
-          "the repair's map: {}", checker.name(), checked.reason));
+          "the repair's map: {}",
+          checker.name(), checked.reason));
     if (checked.status == CompileStatus::map) {
       map = std::move(*checked.map);
-      result.reason = fmt::format("checked: {} found a map of the repaired structure, and the "
-                                  "validator accepted it", checker.name());
+      result.reason = fmt::format(
+          "checked: {} found a map of the repaired structure, and the "
+          "validator accepted it",
+          checker.name());
     } else {
-      result.reason = fmt::format("the validator accepted the repair's map; {} did not finish "
-                                  "its own check ({})", checker.name(), checked.reason);
+      result.reason = fmt::format(
+          "the validator accepted the repair's map; {} did not finish "
+          "its own check ({})",
+          checker.name(), checked.reason);
     }
     result.status = RepairStatus::repaired;
     result.structure = std::move(repaired);

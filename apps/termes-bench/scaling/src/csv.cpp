@@ -13,9 +13,8 @@
 namespace termes::scaling {
 
 std::string format_csv_row(const RunRecord& r) {
-  return fmt::format("{},{},{},{},{},{},{},{},{:.7g},{}", r.compiler, r.family, r.size,
-                     r.locations, r.bricks, r.run, r.seed, to_string(r.status), r.seconds,
-                     r.peak_rss_kb);
+  return fmt::format("{},{},{},{},{},{},{},{},{:.7g},{}", r.compiler, r.family, r.size, r.locations,
+                     r.bricks, r.run, r.seed, to_string(r.status), r.seconds, r.peak_rss_kb);
 }
 
 namespace {
@@ -87,7 +86,8 @@ std::vector<RunRecord> read_csv(std::istream& in, const std::string& source_name
     r.compiler = row.next("a compiler name");
     if (r.compiler.empty()) row.fail("a compiler name", "the field is empty");
     r.family = row.next("a family name");
-    if (!family_from_string(r.family)) row.fail("a family name", "unknown family '" + r.family + "'");
+    if (!family_from_string(r.family))
+      row.fail("a family name", "unknown family '" + r.family + "'");
     r.size = row.next_unsigned<std::uint32_t>("the size");
     r.locations = row.next_unsigned<std::uint64_t>("the number of locations");
     r.bricks = row.next_unsigned<std::uint64_t>("the number of bricks");

@@ -58,8 +58,7 @@ Shard parse_shard(std::string_view text) {
   const Shard shard{parse_count(text.substr(0, slash), text),
                     parse_count(text.substr(slash + 1), text)};
   if (shard.index < 1 || shard.count < 1 || shard.index > shard.count)
-    throw std::invalid_argument(
-        fmt::format("--shard {}: expected i/n with 1 <= i <= n", text));
+    throw std::invalid_argument(fmt::format("--shard {}: expected i/n with 1 <= i <= n", text));
   return shard;
 }
 

@@ -152,8 +152,8 @@ struct ChildReport {
 };
 
 std::string describe_signal(int signal_number) {
-  std::string text = fmt::format("killed by signal {} ({})", signal_number,
-                                 strsignal(signal_number));
+  std::string text =
+      fmt::format("killed by signal {} ({})", signal_number, strsignal(signal_number));
   if (signal_number == SIGKILL)
     text += "; not by the bench: maybe the kernel's out-of-memory killer";
   return text;

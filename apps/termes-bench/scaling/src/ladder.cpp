@@ -47,8 +47,7 @@ std::vector<std::uint32_t> parse_sizes(std::string_view text) {
     const std::uint32_t from = parse_side(text.substr(0, colon), text);
     const std::uint32_t to = parse_side(text.substr(colon + 1), text);
     if (from > to)
-      throw std::invalid_argument(
-          fmt::format("--sizes {}: FROM:TO needs FROM <= TO", text));
+      throw std::invalid_argument(fmt::format("--sizes {}: FROM:TO needs FROM <= TO", text));
     std::vector<std::uint32_t> sizes;
     for (const std::uint32_t side : default_ladder(std::uint64_t{to} * to))
       if (side >= from) sizes.push_back(side);

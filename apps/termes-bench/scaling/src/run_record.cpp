@@ -4,11 +4,16 @@ namespace termes::scaling {
 
 const char* to_string(RunStatus status) {
   switch (status) {
-    case RunStatus::map: return "map";
-    case RunStatus::unbuildable: return "unbuildable";
-    case RunStatus::undecided: return "undecided";
-    case RunStatus::timeout: return "timeout";
-    case RunStatus::crash: return "crash";
+    case RunStatus::map:
+      return "map";
+    case RunStatus::unbuildable:
+      return "unbuildable";
+    case RunStatus::undecided:
+      return "undecided";
+    case RunStatus::timeout:
+      return "timeout";
+    case RunStatus::crash:
+      return "crash";
   }
   return "?";
 }

@@ -41,11 +41,10 @@ std::vector<SizeSummary> summarize_by_size(std::span<const RunRecord> records) {
   std::vector<SizeSummary> summaries;
   for (auto& [slot, s] : by_size) {
     s.mean_locations = location_sums[slot] / s.runs;
-    if (s.finished_runs > 0) {
+    if (s.finished_runs > 0)
       s.mean_seconds /= s.finished_runs;
-    } else {
+    else
       s.min_seconds = 0;
-    }
     summaries.push_back(std::move(s));
   }
   return summaries;
@@ -54,8 +53,7 @@ std::vector<SizeSummary> summarize_by_size(std::span<const RunRecord> records) {
 std::vector<SeriesSummary> group_series(const std::vector<SizeSummary>& sizes) {
   std::vector<SeriesSummary> series;
   for (const SizeSummary& s : sizes) {
-    if (series.empty() || series.back().compiler != s.compiler ||
-        series.back().family != s.family)
+    if (series.empty() || series.back().compiler != s.compiler || series.back().family != s.family)
       series.push_back({s.compiler, s.family, {}});
     series.back().sizes.push_back(s);
   }
@@ -117,13 +115,15 @@ std::string format_summary(std::span<const RunRecord> records, double fit_min_lo
   for (const SeriesSummary& one : series) {
     compiler_width = std::max(compiler_width, one.compiler.size());
     family_width = std::max(family_width, one.family.size());
-    for (const SizeSummary& s : one.sizes) outcome_width = std::max(outcome_width, outcome(s).size());
+    for (const SizeSummary& s : one.sizes)
+      outcome_width = std::max(outcome_width, outcome(s).size());
   }
   const auto row = [&](auto compiler, auto family, auto size, auto locations, auto runs,
                        auto result, auto mean, auto min, auto max, auto peak) {
-    return fmt::format("{:<{}}  {:<{}}  {:>5}  {:>9}  {:>4}  {:<{}}  {:>12}  {:>12}  {:>12}  {:>8}\n",
-                       compiler, compiler_width, family, family_width, size, locations, runs,
-                       result, outcome_width, mean, min, max, peak);
+    return fmt::format(
+        "{:<{}}  {:<{}}  {:>5}  {:>9}  {:>4}  {:<{}}  {:>12}  {:>12}  {:>12}  {:>8}\n", compiler,
+        compiler_width, family, family_width, size, locations, runs, result, outcome_width, mean,
+        min, max, peak);
   };
   std::string text = row("compiler", "family", "size", "locations", "runs", "outcome", "mean_s",
                          "min_s", "max_s", "peak_MB");
@@ -138,8 +138,8 @@ std::string format_summary(std::span<const RunRecord> records, double fit_min_lo
       text += fmt::format(
           "{} {}: slope {:.2f} of log10(seconds) against log10(locations) over {} sizes "
           "({:.0f} to {:.0f} locations, R^2 {:.3f})\n",
-          one.compiler, one.family, fit->slope, fit->points, fit->from_locations,
-          fit->to_locations, fit->r_squared);
+          one.compiler, one.family, fit->slope, fit->points, fit->from_locations, fit->to_locations,
+          fit->r_squared);
     else
       text += fmt::format(
           "{} {}: no slope (fewer than 2 sizes with every run finished and at least {:.0f} "

@@ -28,9 +28,9 @@ const char* to_string(CompileStatus status);
 
 // Progress of a long compilation, for a display on a terminal.
 struct CompileProgress {
-  std::string_view phase;     // e.g. "search", "disassembly"
-  std::uint64_t done = 0;     // e.g. locations removed, nodes explored
-  std::uint64_t total = 0;    // 0 if unknown
+  std::string_view phase;   // e.g. "search", "disassembly"
+  std::uint64_t done = 0;   // e.g. locations removed, nodes explored
+  std::uint64_t total = 0;  // 0 if unknown
   double seconds = 0;
 };
 
@@ -43,8 +43,8 @@ struct CompileOptions {
   // Resident memory of the whole process, in KiB, above which a compiler stops with
   // "undecided: memory limit" (0: no limit). Checked where the compiler looks at the clock.
   std::uint64_t memory_limit_kb = 0;
-  std::uint64_t node_limit = 0;   // 0: no limit (search nodes of search-based compilers)
-  std::uint64_t seed = 1;         // for randomised choices (the SAT solver's random walks)
+  std::uint64_t node_limit = 0;  // 0: no limit (search nodes of search-based compilers)
+  std::uint64_t seed = 1;        // for randomised choices (the SAT solver's random walks)
   // The compiler's own options by declared name (`termes compile --set NAME=VALUE`), e.g.
   // {"phases", "none"} for sat; an option not given takes its declared default.
   std::map<std::string, std::string, std::less<>> parameters;
@@ -56,10 +56,10 @@ struct CompileOptions {
 // One option a compiler declares: what the help shows and what run_compiler checks a value
 // against. A value is accepted if it is one of `values` or, with no list, if `check` accepts it.
 struct CompilerOption {
-  std::string name;           // as in `--set NAME=VALUE`, e.g. "variable-ordering"
-  std::string description;    // one line for the help, without the values
+  std::string name;                 // as in `--set NAME=VALUE`, e.g. "variable-ordering"
+  std::string description;          // one line for the help, without the values
   std::vector<std::string> values;  // the allowed values; empty: any value `check` accepts
-  std::string default_value;  // taken when the option is not given
+  std::string default_value;        // taken when the option is not given
   // Without `values`: returns what is expected (e.g. "a non-negative number of seconds") if
   // the value is refused, nothing if accepted. Empty: every value is accepted here (the
   // compiler checks it itself, e.g. CaDiCaL's option names).
@@ -102,7 +102,8 @@ class Compiler {
   // Complete compilers decide: a map or "unbuildable" unless a limit stops them.
   virtual bool is_complete() const = 0;
   // The structure is well formed (structure_problem is empty). Must not print or exit.
-  virtual CompileResult compile(const Structure& structure, const CompileOptions& options) const = 0;
+  virtual CompileResult compile(const Structure& structure,
+                                const CompileOptions& options) const = 0;
   // The options of this compiler (CompileOptions::parameters), none by default.
   virtual const std::vector<CompilerOption>& declared_options() const;
 };
@@ -156,8 +157,8 @@ class StopCondition {
   std::chrono::steady_clock::time_point last_look_;         // at the clock, by should_stop
   std::chrono::steady_clock::time_point last_memory_look_;  // at /proc, by should_stop_now
   std::uint32_t calls_ = 0;
-  std::uint32_t stride_ = 1;  // calls of should_stop between looks at the clock
-  std::uint64_t rss_kb_ = 0;  // resident memory at the last look at /proc
+  std::uint32_t stride_ = 1;           // calls of should_stop between looks at the clock
+  std::uint64_t rss_kb_ = 0;           // resident memory at the last look at /proc
   std::uint64_t baseline_rss_kb_ = 0;  // when the condition was made (with a time limit)
   // Time to free the memory built since the condition was made (0.7 s per GiB): a compiler
   // stopped by the time limit stops this much earlier, so that the limit also covers releasing

@@ -25,11 +25,11 @@ namespace termes {
 class TransitionGraph;
 
 struct ConstructionQuality {
-  double smallest_visiting = 0;     // min_i P_i over the locations
+  double smallest_visiting = 0;      // min_i P_i over the locations
   Index rarest_location = no_index;  // where it is reached
-  double expected_trip_length = 0;  // sum_i P_i: locations visited (steps walked) per trip
-  double estimated_trips = 0;       // max(bricks, max_i h_i / P_i)
-  double estimated_steps = 0;       // estimated_trips * expected_trip_length / robots
+  double expected_trip_length = 0;   // sum_i P_i: locations visited (steps walked) per trip
+  double estimated_trips = 0;        // max(bricks, max_i h_i / P_i)
+  double estimated_steps = 0;        // estimated_trips * expected_trip_length / robots
 };
 
 // The measures for transition probabilities p of `graph` (built from `structure` and a valid

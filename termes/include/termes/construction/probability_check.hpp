@@ -31,13 +31,13 @@ struct ProbabilityProblem {
 };
 
 struct ProbabilityCheckOptions {
-  double sum_tolerance = 1e-6;  // |sum - 1| allowed per location
+  double sum_tolerance = 1e-6;   // |sum - 1| allowed per location
   std::size_t max_listed = 100;  // problems listed; all are counted
 };
 
 struct ProbabilityReport {
-  bool has_probabilities = false;  // false: the map has none, nothing was checked
-  std::vector<ProbabilityProblem> problems;                                // the listed ones
+  bool has_probabilities = false;            // false: the map has none, nothing was checked
+  std::vector<ProbabilityProblem> problems;  // the listed ones
   std::array<std::uint64_t, probability_problem_kind_count> counts{};  // all, per kind
   std::uint64_t total() const;
   bool ok() const { return total() == 0; }

@@ -32,9 +32,9 @@ const char* to_string(Family f);
 std::optional<Family> family_from_string(std::string_view name);
 
 struct GeneratorOptions {
-  std::uint32_t size = 10;    // n: the grid is n x n
-  std::uint64_t seed = 1;     // the random families are a function of (size, seed, max_height)
-  Height max_height = 7;      // the random families use heights 1..max_height
+  std::uint32_t size = 10;  // n: the grid is n x n
+  std::uint64_t seed = 1;   // the random families are a function of (size, seed, max_height)
+  Height max_height = 7;    // the random families use heights 1..max_height
   // terrain only: the fraction of locations turned into holes or moved to make cliffs
   // (0 <= holes <= 0.5), and how many exits on the outer boundary (the first in the corner
   // opposite the start).
@@ -44,8 +44,8 @@ struct GeneratorOptions {
 
 struct GeneratedStructure {
   Structure structure;
-  std::optional<Map> witness;     // a valid map, for the buildable families
-  std::string unbuildable_reason; // the certificate's reason, for the unbuildable families
+  std::optional<Map> witness;      // a valid map, for the buildable families
+  std::string unbuildable_reason;  // the certificate's reason, for the unbuildable families
   // (terrain has neither: whether it is buildable is for a complete compiler to find out)
 };
 

@@ -11,10 +11,10 @@
 namespace termes {
 
 struct RenderOptions {
-  const Map* map = nullptr;          // draw this map's arrows (none: the structure alone)
-  std::vector<Index> highlighted;    // cells to mark, e.g. where a compiler got stuck
-  std::string highlight_meaning;     // what the marks mean, for the SVG legend ("highlighted")
-  std::string title;                 // SVG title / first ASCII line, if not empty
+  const Map* map = nullptr;        // draw this map's arrows (none: the structure alone)
+  std::vector<Index> highlighted;  // cells to mark, e.g. where a compiler got stuck
+  std::string highlight_meaning;   // what the marks mean, for the SVG legend ("highlighted")
+  std::string title;               // SVG title / first ASCII line, if not empty
 };
 
 // ASCII: each cell is its height followed by S (start), E (exit), * (highlighted) or a blank.

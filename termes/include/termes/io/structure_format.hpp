@@ -2,10 +2,10 @@
 // heights (optionally followed by S or E), '.' or '0' for "no location".
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
-#include <cstdint>
 
 #include "termes/model/structure.hpp"
 

@@ -52,10 +52,14 @@ inline Direction direction_between(const Structure& structure, Index from, Index
 // The cell next to v in direction d (precondition: it is in the grid).
 constexpr Index step(std::uint32_t cols, Index v, Direction d) {
   switch (d) {
-    case Direction::north: return v - cols;
-    case Direction::east: return v + 1;
-    case Direction::south: return v + cols;
-    case Direction::west: return v - 1;
+    case Direction::north:
+      return v - cols;
+    case Direction::east:
+      return v + 1;
+    case Direction::south:
+      return v + cols;
+    case Direction::west:
+      return v - 1;
   }
   return no_index;
 }
@@ -70,7 +74,9 @@ constexpr Index step(std::uint32_t cols, Index v, Direction d) {
 class GridNeighbours {
  public:
   explicit GridNeighbours(const Structure& structure)
-      : structure_(&structure), rows_(structure.rows()), cols_(structure.cols()),
+      : structure_(&structure),
+        rows_(structure.rows()),
+        cols_(structure.cols()),
         magic_(cols_ > 1 ? ~std::uint64_t{0} / cols_ + 1 : 0) {}
 
   const Structure& structure() const { return *structure_; }
@@ -221,8 +227,8 @@ class LocationOutEdgeIterator
  private:
   friend class boost::iterator_core_access;
   GridEdge dereference() const {
-    return {v_, graph_->step(v_, static_cast<Direction>(std::countr_zero(
-                                     static_cast<unsigned>(remaining_))))};
+    return {v_, graph_->step(v_, static_cast<Direction>(
+                                     std::countr_zero(static_cast<unsigned>(remaining_))))};
   }
   bool equal(const LocationOutEdgeIterator& other) const {
     return v_ == other.v_ && remaining_ == other.remaining_;
@@ -235,7 +241,8 @@ class LocationOutEdgeIterator
 };
 
 template <typename V, typename E>
-std::pair<LocationOutEdgeIterator<LocationGraph<V, E>>, LocationOutEdgeIterator<LocationGraph<V, E>>>
+std::pair<LocationOutEdgeIterator<LocationGraph<V, E>>,
+          LocationOutEdgeIterator<LocationGraph<V, E>>>
 out_edges(Index v, const LocationGraph<V, E>& g) {
   return {LocationOutEdgeIterator<LocationGraph<V, E>>(g, v),
           LocationOutEdgeIterator<LocationGraph<V, E>>(v)};
@@ -325,7 +332,8 @@ class BreadthFirstSearcher {
   }
   template <typename Graph>
   std::size_t search(const Graph& g, Index source) {
-    return search(g, source, [](Index, Index) {});
+    return search(
+        g, source, [](Index, Index) {});
   }
   // The vertices reached by the last search, in breadth-first order.
   std::span<const Index> discovered() const { return queue_.discovered(); }
@@ -444,7 +452,8 @@ TopologicalOrderOrCycle topological_order_or_cycle(
   std::vector<Index> ready;
   std::vector<Index>& pending = ready_order == ReadyOrder::first_in_first_out ? order : ready;
   const auto count_in_degree = [&](Index v) {
-    in_degree[v] = static_cast<std::uint8_t>(std::popcount(static_cast<unsigned>(g.in_directions(v))));
+    in_degree[v] =
+        static_cast<std::uint8_t>(std::popcount(static_cast<unsigned>(g.in_directions(v))));
     return in_degree[v];
   };
   if (first != no_index && count_in_degree(first) == 0) pending.push_back(first);

@@ -83,7 +83,7 @@ class LocationGraphFaces {
 
  private:
   const LocationEdges& edges_;
-  std::vector<Dart> darts_;          // all walks, one after the other
+  std::vector<Dart> darts_;                // all walks, one after the other
   std::vector<std::uint32_t> walk_start_;  // walk f is darts_[walk_start_[f] .. walk_start_[f+1])
   std::vector<Id> face_of_dart_;
   Id outer_ = 0;

@@ -83,7 +83,7 @@ class Map {
   std::uint32_t rows_ = 0;
   std::uint32_t cols_ = 0;
   std::vector<std::uint8_t> bits_;
-  std::vector<double> probabilities_;  // 2 per cell, same slots as the edges
+  std::vector<double> probabilities_;    // 2 per cell, same slots as the edges
   std::vector<bool> probability_given_;  // the same slots: set by set_probability
 };
 

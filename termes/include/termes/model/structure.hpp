@@ -81,10 +81,18 @@ class Structure {
     const std::uint32_t r = i / cols_, c = i % cols_;
     Index n = no_index;
     switch (d) {
-      case Direction::north: n = r > 0 ? i - cols_ : no_index; break;
-      case Direction::east: n = c + 1 < cols_ ? i + 1 : no_index; break;
-      case Direction::south: n = r + 1 < rows_ ? i + cols_ : no_index; break;
-      case Direction::west: n = c > 0 ? i - 1 : no_index; break;
+      case Direction::north:
+        n = r > 0 ? i - cols_ : no_index;
+        break;
+      case Direction::east:
+        n = c + 1 < cols_ ? i + 1 : no_index;
+        break;
+      case Direction::south:
+        n = r + 1 < rows_ ? i + cols_ : no_index;
+        break;
+      case Direction::west:
+        n = c > 0 ? i - 1 : no_index;
+        break;
     }
     return (n != no_index && heights_[n] != 0) ? n : no_index;
   }

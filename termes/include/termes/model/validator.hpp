@@ -38,7 +38,7 @@ struct ValidationOptions {
 };
 
 struct ValidationReport {
-  std::vector<Violation> violations;                    // the listed ones, by property
+  std::vector<Violation> violations;                   // the listed ones, by property
   std::array<std::uint64_t, property_count> counts{};  // all violations, per property
   bool valid() const;
   std::uint64_t total() const;

@@ -15,8 +15,9 @@ DynamicTopologicalOrder::DynamicTopologicalOrder(const Structure& structure,
       in_(structure.cell_count(), 0),
       visit_mark_(structure.cell_count(), 0) {
   if (initial_order.size() != structure.location_count())
-    throw std::invalid_argument("dynamic topological order: the initial order must list every "
-                                "location once");
+    throw std::invalid_argument(
+        "dynamic topological order: the initial order must list every "
+        "location once");
   for (std::uint32_t p = 0; p < at_position_.size(); ++p) position_[at_position_[p]] = p;
 }
 

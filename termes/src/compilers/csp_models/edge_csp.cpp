@@ -96,7 +96,7 @@ EdgeCspModel::EdgeCspModel(const Structure& structure, AcyclicityCheck acyclicit
     if (!structure.is_location(v)) continue;
     if (stop_building()) return;
     for (const auto& [first, second] : {std::pair{Direction::west, Direction::east},
-                                       std::pair{Direction::north, Direction::south}}) {
+                                        std::pair{Direction::north, Direction::south}}) {
       const auto x = edge_variable(v, first), y = edge_variable(v, second);
       if (!x || !y) continue;
       model.add_forbidden_pairs(*x, *y, {{incoming_value(first), incoming_value(second)}},
@@ -118,10 +118,18 @@ std::optional<csp::Variable> EdgeCspModel::edge_variable(Index location, Directi
   if (n == no_index) return std::nullopt;
   std::uint32_t index = no_variable;
   switch (d) {
-    case Direction::east: index = east_variable_of_[location]; break;
-    case Direction::south: index = south_variable_of_[location]; break;
-    case Direction::west: index = east_variable_of_[n]; break;
-    case Direction::north: index = south_variable_of_[n]; break;
+    case Direction::east:
+      index = east_variable_of_[location];
+      break;
+    case Direction::south:
+      index = south_variable_of_[location];
+      break;
+    case Direction::west:
+      index = east_variable_of_[n];
+      break;
+    case Direction::north:
+      index = south_variable_of_[n];
+      break;
   }
   if (index == no_variable) return std::nullopt;
   return csp::Variable{index};

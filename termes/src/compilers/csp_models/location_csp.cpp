@@ -7,7 +7,8 @@ namespace termes {
 
 LocationCspModel::LocationCspModel(const Structure& structure, AcyclicityCheck acyclicity,
                                    StopCondition* building_limits)
-    : MapCspModel(structure, acyclicity, building_limits), variable_of_(structure.cell_count(), ~std::uint32_t{0}) {
+    : MapCspModel(structure, acyclicity, building_limits),
+      variable_of_(structure.cell_count(), ~std::uint32_t{0}) {
   csp::Model& model = csp_model();
   model.reserve(structure.location_count(), 2 * structure.location_count());
   for (Index v = 0; v < structure.cell_count(); ++v) {

@@ -25,8 +25,8 @@ std::string join_names(std::span<const std::string_view> names) {
 
 // ---- Local conditions ----
 
-bool sink_source_satisfiable(const Neighbourhood& location,
-                             DirectionMask can_be_incoming, DirectionMask can_be_outgoing) {
+bool sink_source_satisfiable(const Neighbourhood& location, DirectionMask can_be_incoming,
+                             DirectionMask can_be_outgoing) {
   const bool incoming_ok = location.is_start || (can_be_incoming & location.traversable) != 0;
   const bool outgoing_ok = location.is_exit || (can_be_outgoing & location.traversable) != 0;
   return incoming_ok && outgoing_ok;
@@ -47,20 +47,24 @@ std::vector<DirectionMask> locally_valid_choices(const Neighbourhood& location) 
   return choices;
 }
 
-std::string explain_no_valid_choice(const Structure& s, Index location,
-                                    const Neighbourhood& here) {
+std::string explain_no_valid_choice(const Structure& s, Index location, const Neighbourhood& here) {
   const std::string cell = format_cell(s, location);
   if (here.is_exit && has_opposing_inputs(here.present))
-    return fmt::format("the exit {} has neighbours on opposite sides, so it would receive inputs "
-                       "from both (Property 2; an exit has only incoming edges)", cell);
+    return fmt::format(
+        "the exit {} has neighbours on opposite sides, so it would receive inputs "
+        "from both (Property 2; an exit has only incoming edges)",
+        cell);
   if (here.traversable == 0)
-    return fmt::format("{} has no traversable neighbour, so no robot can reach or leave it",
-                       cell);
+    return fmt::format("{} has no traversable neighbour, so no robot can reach or leave it", cell);
   if (!here.is_start && !here.is_exit && std::popcount(here.traversable) < 2)
-    return fmt::format("{} has only one traversable neighbour, but needs a traversable incoming "
-                       "and a traversable outgoing edge", cell);
-  return fmt::format("no choice of incoming and outgoing edges at {} satisfies Property 2 and "
-                     "the sink/source condition (a traversable way in and out)", cell);
+    return fmt::format(
+        "{} has only one traversable neighbour, but needs a traversable incoming "
+        "and a traversable outgoing edge",
+        cell);
+  return fmt::format(
+      "no choice of incoming and outgoing edges at {} satisfies Property 2 and "
+      "the sink/source condition (a traversable way in and out)",
+      cell);
 }
 
 std::vector<std::uint32_t> start_distances(const Structure& structure) {
@@ -70,9 +74,8 @@ std::vector<std::uint32_t> start_distances(const Structure& structure) {
   std::uint32_t next_base = 0;  // distance of the next component's root
   const auto search_from = [&](Index root) {
     distance[root] = next_base;
-    searcher.search(adjacent_locations, root, [&](Index parent, Index child) {
-      distance[child] = distance[parent] + 1;
-    });
+    searcher.search(adjacent_locations, root,
+                    [&](Index parent, Index child) { distance[child] = distance[parent] + 1; });
     for (const Index v : searcher.discovered()) next_base = std::max(next_base, distance[v] + 1);
   };
   search_from(structure.start());
@@ -111,8 +114,7 @@ namespace {
 class EdgeByEdgePropagator : public csp::Propagator {
  public:
   EdgeByEdgePropagator(std::string name, const MapCspModel& model, std::vector<csp::Variable> scope)
-      : Propagator(std::move(name), std::move(scope), csp::PropagatorWake::on_fix),
-        model_(model) {}
+      : Propagator(std::move(name), std::move(scope), csp::PropagatorWake::on_fix), model_(model) {}
 
   // Variables its own removals fix come back through next_fixed() in the same run, so every
   // run ends at the fixpoint.
@@ -123,8 +125,11 @@ class EdgeByEdgePropagator : public csp::Propagator {
       std::uint8_t added = 0;
       for (std::size_t k = 0; k < count; ++k) {
         switch (add(edges[k])) {
-          case Added::already: break;
-          case Added::added: edges[added++] = edges[k]; break;
+          case Added::already:
+            break;
+          case Added::added:
+            edges[added++] = edges[k];
+            break;
           case Added::rejected:
             for (; added > 0; --added) remove_newest();  // a failing run leaves no trace
             return csp::PropagationStatus::failed;
@@ -212,8 +217,10 @@ class NoCyclePropagator final : public EdgeByEdgePropagator {
       int directed = 0, undirected = -1;
       for (int k = 0; k < 3; ++k) {
         const auto [tail, d] = rest[k];
-        if (order_.outgoing(tail) & direction_bit(d)) ++directed;
-        else if (!(order_.incoming(tail) & direction_bit(d))) undirected = k;
+        if (order_.outgoing(tail) & direction_bit(d))
+          ++directed;
+        else if (!(order_.incoming(tail) & direction_bit(d)))
+          undirected = k;
       }
       if (directed == 2 && undirected >= 0) {
         const auto [tail, d] = rest[undirected];
@@ -285,7 +292,9 @@ class FacePropagator final : public EdgeByEdgePropagator {
   bool count(Dart d, int sign) {
     Face& face = faces_[face_of_dart_[d]];
     const bool a = agrees(d);
-    const auto step = [sign](std::uint32_t& n) { n = static_cast<std::uint32_t>(static_cast<int>(n) + sign); };
+    const auto step = [sign](std::uint32_t& n) {
+      n = static_cast<std::uint32_t>(static_cast<int>(n) + sign);
+    };
     step(face.assigned);
     if (a) step(face.agreeing);
     // A rising angle: a disagreeing dart followed by an agreeing one.
@@ -317,7 +326,7 @@ class FacePropagator final : public EdgeByEdgePropagator {
   std::vector<LocationGraphFaces::Id> face_of_dart_;
   std::vector<Dart> next_dart_, previous_dart_;
   std::vector<std::uint8_t> dart_assigned_;
-  std::vector<std::uint8_t> forward_;       // per edge, while assigned: points east or south
+  std::vector<std::uint8_t> forward_;        // per edge, while assigned: points east or south
   std::vector<LocationEdges::Id> assigned_;  // newest last
 };
 
@@ -338,8 +347,12 @@ std::vector<std::string> as_strings(std::span<const std::string_view> names) {
 
 // "KIND-ordering": one of `names`, the first (the paper's) by default.
 CompilerOption ordering_option(const std::string& kind, std::span<const std::string_view> names) {
-  return {kind + "-ordering", "the search's " + kind + " ordering (docs/compilers.md)",
-          as_strings(names), std::string(names.front()), {}, kind + " ordering"};
+  return {kind + "-ordering",
+          "the search's " + kind + " ordering (docs/compilers.md)",
+          as_strings(names),
+          std::string(names.front()),
+          {},
+          kind + " ordering"};
 }
 
 const CompilerOption& variable_ordering_option() {
@@ -357,15 +370,18 @@ const CompilerOption& acyclicity_option() {
       "acyclicity",
       "cycle-check: the paper's incremental cycle check; faces: the sat compiler's face "
       "constraints",
-      as_strings(acyclicity_check_names), std::string(acyclicity_check_names[0]), {}, {}};
+      as_strings(acyclicity_check_names),
+      std::string(acyclicity_check_names[0]),
+      {},
+      {}};
   return option;
 }
 
 }  // namespace
 
 const std::vector<CompilerOption>& map_csp_options() {
-  static const std::vector<CompilerOption> options{
-      variable_ordering_option(), value_ordering_option(), acyclicity_option()};
+  static const std::vector<CompilerOption> options{variable_ordering_option(),
+                                                   value_ordering_option(), acyclicity_option()};
   return options;
 }
 
@@ -414,9 +430,8 @@ void MapCspModel::add_shared_constraints() {
   initial_order.reserve(structure_.location_count());
   for (Index i = 0; i < structure_.cell_count(); ++i)
     if (structure_.is_location(i)) initial_order.push_back(i);
-  std::stable_sort(initial_order.begin(), initial_order.end(), [&](Index a, Index b) {
-    return start_distance_[a] < start_distance_[b];
-  });
+  std::stable_sort(initial_order.begin(), initial_order.end(),
+                   [&](Index a, Index b) { return start_distance_[a] < start_distance_[b]; });
   bool cycle_check = true;
   if (acyclicity_ == AcyclicityCheck::faces) {
     model_.add_propagator(std::make_unique<FacePropagator>(*this, scope));
@@ -545,15 +560,19 @@ Order order_named(std::string_view name, const std::array<std::string_view, coun
                   const std::array<Order, count>& orders) {
   for (std::size_t k = 0; k < count; ++k)
     if (names[k] == name) return orders[k];
-  throw std::invalid_argument(fmt::format("unknown ordering '{}' for the CSP compilers; expected "
-                                          "one of: {}", name, join_names(names)));
+  throw std::invalid_argument(
+      fmt::format("unknown ordering '{}' for the CSP compilers; expected "
+                  "one of: {}",
+                  name, join_names(names)));
 }
 
 void add_statistics(const MapCspModel& model, const csp::Statistics& search,
                     CompileStatistics& statistics) {
   statistics.nodes = search.nodes;
   statistics.failures = search.failures;
-  const auto add = [&](const char* key, double value) { statistics.extra.emplace_back(key, value); };
+  const auto add = [&](const char* key, double value) {
+    statistics.extra.emplace_back(key, value);
+  };
   add("variables", static_cast<double>(model.csp_model().variable_count()));
   add("binary_constraints", static_cast<double>(model.csp_model().binary_constraints().size()));
   add("backtracks", static_cast<double>(search.backtracks));
@@ -569,8 +588,8 @@ void add_statistics(const MapCspModel& model, const csp::Statistics& search,
 
 }  // namespace
 
-CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
-                            StopCondition& clock, std::string_view compiler_label) {
+CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options, StopCondition& clock,
+                            std::string_view compiler_label) {
   csp::SolveOptions solve;
   solve.variable_order = order_named(option_value(options, variable_ordering_option()),
                                      csp_variable_ordering_names, variable_orders);
@@ -598,19 +617,19 @@ CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
   if (options.node_limit != 0) solve.limits.nodes = options.node_limit;
   solve.cancel = options.cancel;
   // The memory limit (the engine knows time, nodes and cancellation itself).
-  if (options.memory_limit_kb != 0) solve.should_stop = [&clock] { return clock.should_stop_now(0); };
+  if (options.memory_limit_kb != 0)
+    solve.should_stop = [&clock] { return clock.should_stop_now(0); };
   model.set_progress(options.progress ? &clock : nullptr);
 
   csp::Solver solver(model.csp_model());
   // The time limit covers building the model and the solver too.
-  if (options.time_limit_seconds > 0)
-    solve.limits.seconds = clock.remaining_seconds();
+  if (options.time_limit_seconds > 0) solve.limits.seconds = clock.remaining_seconds();
   const csp::SolveResult outcome = solver.solve(solve);
   model.set_progress(nullptr);
   add_statistics(model, outcome.statistics, result.statistics);
 
-  const std::string effort = fmt::format("{} nodes, {} failures", outcome.statistics.nodes,
-                                         outcome.statistics.failures);
+  const std::string effort =
+      fmt::format("{} nodes, {} failures", outcome.statistics.nodes, outcome.statistics.failures);
   switch (outcome.status) {
     case csp::SearchStatus::solution_limit:
       result.status = CompileStatus::map;
@@ -618,20 +637,19 @@ CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
       break;
     case csp::SearchStatus::exhausted:
       result.status = CompileStatus::unbuildable;
-      result.reason = fmt::format(
-          "exhaustive search ({}): no assignment of {} satisfies Properties 1-5 ({})",
-          compiler_label, model.search_space(), effort);
+      result.reason =
+          fmt::format("exhaustive search ({}): no assignment of {} satisfies Properties 1-5 ({})",
+                      compiler_label, model.search_space(), effort);
       break;
     case csp::SearchStatus::node_limit:
       result.reason = fmt::format("{}: node limit of {} reached before the search ended ({})",
                                   compiler_label, options.node_limit, effort);
       break;
     case csp::SearchStatus::time_limit:
-      result.reason = fmt::format("{}: time limit of {} s reached {} ({})", compiler_label,
-                                  options.time_limit_seconds,
-                                  outcome.statistics.nodes == 0 ? "while building the solver"
-                                                                : "before the search ended",
-                                  effort);
+      result.reason = fmt::format(
+          "{}: time limit of {} s reached {} ({})", compiler_label, options.time_limit_seconds,
+          outcome.statistics.nodes == 0 ? "while building the solver" : "before the search ended",
+          effort);
       break;
     case csp::SearchStatus::cancelled:
       result.reason = fmt::format("{}: cancelled ({})", compiler_label, effort);

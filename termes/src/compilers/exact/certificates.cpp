@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <utility>
 
+#include <fmt/format.h>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/biconnected_components.hpp>
 #include <boost/iterator/function_output_iterator.hpp>
-#include <fmt/format.h>
 
 #include "termes/model/grid.hpp"
 
@@ -14,11 +14,16 @@ namespace termes {
 
 const char* to_string(CertificateKind kind) {
   switch (kind) {
-    case CertificateKind::disconnected: return "disconnected";
-    case CertificateKind::exit_between_neighbours: return "exit-between-neighbours";
-    case CertificateKind::adjacent_exits: return "adjacent-exits";
-    case CertificateKind::cut_vertex: return "cut-vertex";
-    case CertificateKind::forced_opposing_inputs: return "forced-opposing-inputs";
+    case CertificateKind::disconnected:
+      return "disconnected";
+    case CertificateKind::exit_between_neighbours:
+      return "exit-between-neighbours";
+    case CertificateKind::adjacent_exits:
+      return "adjacent-exits";
+    case CertificateKind::cut_vertex:
+      return "cut-vertex";
+    case CertificateKind::forced_opposing_inputs:
+      return "forced-opposing-inputs";
   }
   return "?";
 }
@@ -64,7 +69,7 @@ std::optional<UnbuildabilityCertificate> check_connected(const Structure& s) {
 std::optional<UnbuildabilityCertificate> check_exits(const Structure& s) {
   for (const Index e : s.exits()) {
     for (const auto& [a, b] : {std::pair{Direction::west, Direction::east},
-                              std::pair{Direction::north, Direction::south}}) {
+                               std::pair{Direction::north, Direction::south}}) {
       const Index na = s.neighbour(e, a), nb = s.neighbour(e, b);
       if (na != no_index && nb != no_index)
         return UnbuildabilityCertificate{
@@ -83,7 +88,7 @@ std::optional<UnbuildabilityCertificate> check_exits(const Structure& s) {
             fmt::format("the exits {} and {} are neighbours: the edge between them would leave "
                         "one of them, but exits only receive",
                         at(s, e), at(s, n))};
-  }
+    }
   }
   return std::nullopt;
 }
@@ -134,10 +139,11 @@ BipolarCutVertices bipolar_cut_vertices(const Structure& s) {
 std::vector<Index> bipolar_cut_locations(const Structure& s) {
   const BipolarCutVertices cuts = bipolar_cut_vertices(s);
   std::vector<Index> cells;
-  for (const std::uint32_t v : cuts.cut_vertices) {
-    if (v == 0) cells.insert(cells.end(), s.exits().begin(), s.exits().end());
-    else cells.push_back(cuts.numbering.cell_of[v]);
-  }
+  for (const std::uint32_t v : cuts.cut_vertices)
+    if (v == 0)
+      cells.insert(cells.end(), s.exits().begin(), s.exits().end());
+    else
+      cells.push_back(cuts.numbering.cell_of[v]);
   std::sort(cells.begin(), cells.end());
   return cells;
 }
@@ -150,7 +156,8 @@ std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s) {
   if (cut_vertices.empty()) return std::nullopt;
   // Prefer a location over the merged exits for the explanation, then the lowest cell.
   const auto cut = cut_vertices.size() > 1 && cut_vertices.front() == merged_exits
-                       ? cut_vertices[1] : cut_vertices.front();
+                       ? cut_vertices[1]
+                       : cut_vertices.front();
   // Find a location that is cut off from the start (or, if the start is the cut vertex, from the
   // exits) once the cut vertex is removed.
   std::vector<std::uint8_t> blocked(s.cell_count(), 0);
@@ -168,10 +175,11 @@ std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s) {
   Index cut_off = no_index;
   for (Index i = 0; i < s.cell_count() && cut_off == no_index; ++i)
     if (s.is_location(i) && !blocked[i] && !seen[i]) cut_off = i;
-  const std::string what = cut == merged_exits ? std::string("the exits")
-                                               : at(s, numbering.cell_of[cut]);
-  const std::string from = cut_is_start ? "the exits" : cut == merged_exits ? "the start"
-                                                                            : "the start and the exits";
+  const std::string what =
+      cut == merged_exits ? std::string("the exits") : at(s, numbering.cell_of[cut]);
+  const std::string from = cut_is_start          ? "the exits"
+                           : cut == merged_exits ? "the start"
+                                                 : "the start and the exits";
   std::vector<Index> cells{cut == merged_exits ? s.exits().front() : numbering.cell_of[cut]};
   if (cut_off != no_index) cells.push_back(cut_off);
   return UnbuildabilityCertificate{
@@ -198,8 +206,9 @@ class DominatorTree {
   DominatorTree(const Structure& s, const std::vector<std::uint8_t>& excluded,
                 const std::vector<Index>& root_neighbours)
       : structure_(s) {
-    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                        boost::no_property, boost::property<boost::edge_index_t, std::size_t>>;
+    using Graph =
+        boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                              boost::property<boost::edge_index_t, std::size_t>>;
     vertex_of_.assign(s.cell_count(), ~0u);
     std::uint32_t count = 1;  // vertex 0 is the virtual root
     for (Index i = 0; i < s.cell_count(); ++i)
@@ -295,14 +304,13 @@ std::optional<UnbuildabilityCertificate> check_forced_opposing_inputs(const Stru
       return fmt::format("every traversable path from the start to {} passes {}", at(s, v),
                          at(s, y));
     if (from_exits.dominates(v, y))
-      return fmt::format("every traversable path from {} to an exit passes {}", at(s, y),
-                         at(s, v));
+      return fmt::format("every traversable path from {} to an exit passes {}", at(s, y), at(s, v));
     return {};
   };
   for (Index v = 0; v < s.cell_count(); ++v) {
     if (!s.is_location(v) || s.is_start(v) || s.is_exit(v)) continue;
     for (const auto& [a, b] : {std::pair{Direction::west, Direction::east},
-                              std::pair{Direction::north, Direction::south}}) {
+                               std::pair{Direction::north, Direction::south}}) {
       const Index na = s.neighbour(v, a), nb = s.neighbour(v, b);
       if (na == no_index || nb == no_index) continue;
       const std::string why_a = why_before(na, v);

@@ -53,7 +53,10 @@ const CompilerOption& objective_option() {
                   "fastest among those of the two greedy phases (and, up to {} locations, of "
                   "location-csp, edge-csp and sat); any: the first map found",
                   construction_choice_limit, csp_candidate_limit),
-      {"construction", "any"}, "construction", {}, {}};
+      {"construction", "any"},
+      "construction",
+      {},
+      {}};
   return option;
 }
 
@@ -86,8 +89,8 @@ CompileOptions csp_candidate_options(const CompileOptions& options, StopConditio
   // No explain-seconds: the sat candidate runs only where a greedy phase found a map, so it
   // never proves "unbuildable" and never explains.
   if (options.time_limit_seconds > 0)
-    o.time_limit_seconds = std::max(1e-3, std::min(o.time_limit_seconds,
-                                                   clock.remaining_seconds() / 4));
+    o.time_limit_seconds =
+        std::max(1e-3, std::min(o.time_limit_seconds, clock.remaining_seconds() / 4));
   return o;
 }
 
@@ -117,8 +120,8 @@ CompileResult faster_to_build(const Structure& structure, std::vector<Candidate>
   chosen.statistics.nodes = nodes;
   chosen.statistics.extra.emplace_back(fmt::format("chosen_{}", candidates[best].name), 1);
   for (std::size_t k = 0; k < candidates.size(); ++k)
-    chosen.statistics.extra.emplace_back(
-        fmt::format("estimated_steps_{}", candidates[k].name), estimates[k]);
+    chosen.statistics.extra.emplace_back(fmt::format("estimated_steps_{}", candidates[k].name),
+                                         estimates[k]);
   return chosen;
 }
 
@@ -154,8 +157,8 @@ class ExactCompiler final : public Compiler {
     // 1. A certificate that costs nothing: Property 2 at an exit, neighbouring exits.
     if (const auto certificate = check_exits(structure)) return unbuildable(*certificate, "exits");
 
-    const bool for_construction = construction_objective(options) &&
-                                  structure.location_count() <= construction_choice_limit;
+    const bool for_construction =
+        construction_objective(options) && structure.location_count() <= construction_choice_limit;
     // 2. Alg. 1 exactly as bfd-planar runs it: when it succeeds, exact costs what it costs.
     CompileResult greedy = phases_.breadth_first(structure, options, nullptr);
     if (greedy.status == CompileStatus::map && !for_construction) {

@@ -48,8 +48,9 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
       const std::span<const Dart> walk = t.walk(f);
       const LocationGraphFaces::Id g = faces.face_on_right_of(walk.front());
       traversable_faces_.skip[f] =
-          faces.walk(g).size() == walk.size() &&
-          std::all_of(walk.begin(), walk.end(), [&](Dart d) { return faces.face_on_right_of(d) == g; });
+          faces.walk(g).size() == walk.size() && std::all_of(walk.begin(), walk.end(), [&](Dart d) {
+            return faces.face_on_right_of(d) == g;
+          });
     }
     allocate_auxiliaries(traversable_faces_, next);
   }
@@ -214,7 +215,7 @@ void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
   if (!start) {
     // Property 2: not both west and east, nor both north and south, point into v.
     for (const auto& [a, b] : {std::pair{Direction::west, Direction::east},
-                              std::pair{Direction::north, Direction::south}}) {
+                               std::pair{Direction::north, Direction::south}}) {
       const Index x = neighbour[static_cast<unsigned>(a)], y = neighbour[static_cast<unsigned>(b)];
       if (x == no_index || y == no_index) continue;
       guard_by_absence_of({x, y, v});
@@ -246,10 +247,9 @@ void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
       const Index u = neighbour[static_cast<unsigned>(d)];
       return u != no_index && structure_.traversable(u, v);
     };
-    const bool subsumed = !start && ((traversable_toward(Direction::west) &&
-                                      traversable_toward(Direction::east)) ||
-                                     (traversable_toward(Direction::north) &&
-                                      traversable_toward(Direction::south)));
+    const bool subsumed =
+        !start && ((traversable_toward(Direction::west) && traversable_toward(Direction::east)) ||
+                   (traversable_toward(Direction::north) && traversable_toward(Direction::south)));
     const bool satisfied_by_roles =
         !options_.location_selectors &&
         std::any_of(neighbour.begin(), neighbour.end(), [&](Index u) {

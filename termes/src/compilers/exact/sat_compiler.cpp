@@ -18,21 +18,39 @@ namespace termes {
 
 const std::vector<CompilerOption>& sat_options() {
   static const std::vector<CompilerOption> options{
-      {"phases", "the value tried first per edge", {"away-from-start", "hints", "none"},
-       "away-from-start", {}, {}},
-      {"implied", "implied constraints per face",
-       {"switches", "both-ways", "large-faces", "traversable-faces", "none"}, "switches", {}, {}},
-      {"blocks", "no directed eight-cycle around any inner location", {"off", "on"}, "off", {},
+      {"phases",
+       "the value tried first per edge",
+       {"away-from-start", "hints", "none"},
+       "away-from-start",
+       {},
        {}},
-      {"configuration", "CaDiCaL's configuration", {"default", "plain", "sat", "unsat"},
-       "default", {}, {}},
+      {"implied",
+       "implied constraints per face",
+       {"switches", "both-ways", "large-faces", "traversable-faces", "none"},
+       "switches",
+       {},
+       {}},
+      {"blocks", "no directed eight-cycle around any inner location", {"off", "on"}, "off", {}, {}},
+      {"configuration",
+       "CaDiCaL's configuration",
+       {"default", "plain", "sat", "unsat"},
+       "default",
+       {},
+       {}},
       // CaDiCaL alone knows its option names: apply_cadical_options checks them.
-      {"cadical", "comma-separated CaDiCaL options NAME=VALUE, e.g. elim=0,probe=0", {}, "", {},
+      {"cadical",
+       "comma-separated CaDiCaL options NAME=VALUE, e.g. elim=0,probe=0",
+       {},
+       "",
+       {},
        {}},
       {"explain-seconds",
        "seconds for shrinking the reason of 'unbuildable' to a small set of conflicting "
        "locations; 0: no shrinking",
-       {}, "10", non_negative_seconds, {}}};
+       {},
+       "10",
+       non_negative_seconds,
+       {}}};
   return options;
 }
 
@@ -64,14 +82,15 @@ void apply_cadical_options(SatSolver& solver, const std::string& list) {
       }
     }
     if (!ok || !solver.set_option(item.substr(0, equals), value))
-      throw std::invalid_argument(fmt::format(
-          "parameter cadical: '{}' is not a CaDiCaL option as NAME=INTEGER", item));
+      throw std::invalid_argument(
+          fmt::format("parameter cadical: '{}' is not a CaDiCaL option as NAME=INTEGER", item));
     begin = end + 1;
   }
 }
 
 // Breadth-first distances along traversable steps from the given sources (max where unreached).
-std::vector<std::uint32_t> traversable_distances(const Structure& s, std::span<const Index> sources) {
+std::vector<std::uint32_t> traversable_distances(const Structure& s,
+                                                 std::span<const Index> sources) {
   return breadth_first_distances(traversable_graph(s), sources);
 }
 
@@ -133,8 +152,10 @@ void set_away_from_start_phases(const Structure& s, const MapSatEncoding& encodi
   };
   for (LocationEdges::Id e = 0; e < encoding.edges().count(); ++e) {
     const Index a = encoding.edges().first(e), b = encoding.edges().second(e);
-    if (potential(a) < potential(b)) solver.set_phase(encoding.points(a, b));
-    else if (potential(b) < potential(a)) solver.set_phase(encoding.points(b, a));
+    if (potential(a) < potential(b))
+      solver.set_phase(encoding.points(a, b));
+    else if (potential(b) < potential(a))
+      solver.set_phase(encoding.points(b, a));
   }
 }
 
@@ -220,8 +241,8 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   if (outcome == SatSolver::Outcome::stopped) {
     result.status = CompileStatus::undecided;
     result.reason = fmt::format(
-        "{} while the SAT solver searched ({} variables, {} clauses, {} conflicts)",
-        clock.reason(), encoding.variable_count(), encoding.clause_count(), solver->conflicts());
+        "{} while the SAT solver searched ({} variables, {} clauses, {} conflicts)", clock.reason(),
+        encoding.variable_count(), encoding.clause_count(), solver->conflicts());
     return result;
   }
   if (outcome == SatSolver::Outcome::unsatisfiable) {
@@ -241,8 +262,8 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
       CompileOptions budget = options;
       budget.time_limit_seconds = explain_seconds;
       if (options.time_limit_seconds > 0)
-        budget.time_limit_seconds = std::min(
-            budget.time_limit_seconds, options.time_limit_seconds - clock.elapsed_seconds());
+        budget.time_limit_seconds = std::min(budget.time_limit_seconds,
+                                             options.time_limit_seconds - clock.elapsed_seconds());
       budget.node_limit = 0;
       budget.progress = options.progress;
       const auto explain_begin = std::chrono::steady_clock::now();
@@ -250,13 +271,15 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
         if (const auto conflict = find_conflicting_locations(structure, budget)) {
           result.reason += "\n" + describe(structure, *conflict);
           result.highlighted = conflict->locations;
-          stats.extra.emplace_back("conflict_locations", static_cast<double>(conflict->locations.size()));
+          stats.extra.emplace_back("conflict_locations",
+                                   static_cast<double>(conflict->locations.size()));
           stats.extra.emplace_back("conflict_proved_minimal", conflict->proved_minimal ? 1 : 0);
-          stats.extra.emplace_back("explain_solver_calls", static_cast<double>(conflict->solver_calls));
+          stats.extra.emplace_back("explain_solver_calls",
+                                   static_cast<double>(conflict->solver_calls));
         } else {
-          result.reason += fmt::format(
-              "\n(no smaller set of conflicting locations was found within {:.3g} s)",
-              budget.time_limit_seconds);
+          result.reason +=
+              fmt::format("\n(no smaller set of conflicting locations was found within {:.3g} s)",
+                          budget.time_limit_seconds);
         }
       }
       stats.extra.emplace_back("explain_seconds", seconds_since(explain_begin));
@@ -292,7 +315,8 @@ class SubsetSolver {
     std::vector<Literal> assumptions;
     assumptions.reserve(locations.size());
     for (const Index v : locations)
-      if (const Literal selector = encoding_.selector(v); selector != 0) assumptions.push_back(selector);
+      if (const Literal selector = encoding_.selector(v); selector != 0)
+        assumptions.push_back(selector);
     for (int cuts = 0;; ++cuts) {
       if (conflict_budget > 0) {
         if (cuts >= 5000) return Verdict::unknown;
@@ -305,7 +329,8 @@ class SubsetSolver {
           if (core) {
             core->clear();
             for (const Index v : locations)
-              if (const Literal selector = encoding_.selector(v); selector != 0 && solver_.failed(selector))
+              if (const Literal selector = encoding_.selector(v);
+                  selector != 0 && solver_.failed(selector))
                 core->push_back(v);
           }
           return Verdict::unsatisfiable;
@@ -361,7 +386,8 @@ std::optional<ConflictingLocations> find_conflicting_locations(const Structure& 
   // lie in a satisfiable set). Each query gets a conflict budget, so that one hard query does not
   // use up the time: a location whose query ran out is kept, unproved.
   constexpr int query_budget = 100000;
-  std::vector<std::uint8_t> necessary(structure.cell_count(), 0), unproved(structure.cell_count(), 0);
+  std::vector<std::uint8_t> necessary(structure.cell_count(), 0),
+      unproved(structure.cell_count(), 0);
   bool stopped = false;
   std::size_t block = std::max<std::size_t>(1, core.size() / 2);
   while (!stopped) {
@@ -406,10 +432,13 @@ std::optional<bool> local_conditions_satisfiable(const Structure& structure,
   StopCondition stop(options);
   SubsetSolver solver(structure, stop);
   switch (solver.solve(locations)) {
-    case SubsetSolver::Verdict::satisfiable: return true;
-    case SubsetSolver::Verdict::unsatisfiable: return false;
+    case SubsetSolver::Verdict::satisfiable:
+      return true;
+    case SubsetSolver::Verdict::unsatisfiable:
+      return false;
     case SubsetSolver::Verdict::stopped:
-    case SubsetSolver::Verdict::unknown: break;
+    case SubsetSolver::Verdict::unknown:
+      break;
   }
   return std::nullopt;
 }

@@ -62,9 +62,12 @@ SatSolver::Outcome SatSolver::solve(std::span<const Literal> assumptions) {
   for (const Literal l : assumptions) solver_->assume(l);
   ++solve_calls_;
   switch (solver_->solve()) {
-    case 10: return Outcome::satisfiable;
-    case 20: return Outcome::unsatisfiable;
-    default: return Outcome::stopped;
+    case 10:
+      return Outcome::satisfiable;
+    case 20:
+      return Outcome::unsatisfiable;
+    default:
+      return Outcome::stopped;
   }
 }
 

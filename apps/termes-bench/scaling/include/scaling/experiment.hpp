@@ -24,10 +24,10 @@ struct Series {
 };
 
 struct BenchSettings {
-  std::uint32_t runs = 10;         // per size; the random families use K different seeds
-  std::uint64_t first_seed = 1;    // run k (from 1) uses seed first_seed + k - 1
-  Height max_height = 7;           // of the random families (Fig. 4 B, C: heights up to 7)
-  double time_limit_seconds = 60;  // per run, compilation and validation; 0: no limit
+  std::uint32_t runs = 10;            // per size; the random families use K different seeds
+  std::uint64_t first_seed = 1;       // run k (from 1) uses seed first_seed + k - 1
+  Height max_height = 7;              // of the random families (Fig. 4 B, C: heights up to 7)
+  double time_limit_seconds = 60;     // per run, compilation and validation; 0: no limit
   std::uint64_t memory_limit_mb = 0;  // address-space limit of each run; 0: none
   bool warm_up = true;                // see RunRequest::warm_up
   double holes = 0.05;                // terrain: density of holes and cliffs

@@ -30,8 +30,8 @@ struct RunRequest {
   // Compile the family's smallest structure once before the measured compilation (inside the
   // time limit, outside `seconds`), so that a fresh process's one-time costs are not measured.
   bool warm_up = true;
-  double holes = 0.05;       // terrain only
-  std::uint32_t exits = 1;   // terrain only
+  double holes = 0.05;                                         // terrain only
+  std::uint32_t exits = 1;                                     // terrain only
   std::map<std::string, std::string, std::less<>> parameters;  // CompileOptions::parameters
   // The option "explain-seconds" of the compilers that declare it: 0 by default, so that a run
   // measures the decision.

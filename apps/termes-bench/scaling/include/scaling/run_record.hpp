@@ -28,11 +28,11 @@ bool finished(RunStatus status);
 struct RunRecord {
   std::string compiler;
   std::string family;
-  std::uint32_t size = 0;        // the grid is size x size cells
-  std::uint64_t locations = 0;   // cells with a target height
-  std::uint64_t bricks = 0;      // sum of the target heights
-  std::uint32_t run = 0;         // 1..K within its size
-  std::uint64_t seed = 0;        // of the generator and of the compiler
+  std::uint32_t size = 0;       // the grid is size x size cells
+  std::uint64_t locations = 0;  // cells with a target height
+  std::uint64_t bricks = 0;     // sum of the target heights
+  std::uint32_t run = 0;        // 1..K within its size
+  std::uint64_t seed = 0;       // of the generator and of the compiler
   RunStatus status = RunStatus::crash;
   // finished runs: the compiler alone (run_compiler's CompileStatistics::seconds, without
   // generation and validation); timeout and crash: wall time from the start of compilation until

@@ -54,10 +54,10 @@ class DynamicTopologicalOrder {
   bool mark(Index v);
 
   const Structure& structure_;
-  std::vector<std::uint32_t> position_;   // per cell
-  std::vector<Index> at_position_;        // per position
-  std::vector<DirectionMask> out_, in_;   // per cell
-  std::vector<std::uint32_t> visit_mark_; // per cell: == epoch_ when visited by this search
+  std::vector<std::uint32_t> position_;    // per cell
+  std::vector<Index> at_position_;         // per position
+  std::vector<DirectionMask> out_, in_;    // per cell
+  std::vector<std::uint32_t> visit_mark_;  // per cell: == epoch_ when visited by this search
   std::uint32_t epoch_ = 0;
   std::vector<Index> stack_, forward_, backward_;
   std::vector<std::uint32_t> freed_positions_;

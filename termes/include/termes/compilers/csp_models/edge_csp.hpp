@@ -58,9 +58,9 @@ class EdgeCspModel final : public MapCspModel {
     Index east_or_south;
   };
   static constexpr std::uint32_t no_variable = ~std::uint32_t{0};
-  std::vector<Ends> ends_;                       // per variable
-  std::vector<std::uint32_t> east_variable_of_;  // per cell: its east edge's variable
-  std::vector<std::uint32_t> south_variable_of_; // per cell: its south edge's variable
+  std::vector<Ends> ends_;                        // per variable
+  std::vector<std::uint32_t> east_variable_of_;   // per cell: its east edge's variable
+  std::vector<std::uint32_t> south_variable_of_;  // per cell: its south edge's variable
 };
 
 // "edge-csp" in the registry: complete.

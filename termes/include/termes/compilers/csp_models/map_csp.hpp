@@ -69,8 +69,8 @@ constexpr bool has_opposing_inputs(DirectionMask incoming) {
 // The sink/source condition (fact 4 of docs/compilers.md): a location other than the start needs a traversable
 // incoming edge, one other than an exit a traversable outgoing edge. Given the directions whose
 // edge can (still) be incoming and outgoing, true iff the condition can still be met.
-bool sink_source_satisfiable(const Neighbourhood& location,
-                             DirectionMask can_be_incoming, DirectionMask can_be_outgoing);
+bool sink_source_satisfiable(const Neighbourhood& location, DirectionMask can_be_incoming,
+                             DirectionMask can_be_outgoing);
 
 // Whether `outgoing` (the other edges pointing in) is a valid choice at this location alone:
 // Property 2, the sink/source condition, and Property 5 (the start all out, an exit all in).
@@ -200,8 +200,8 @@ const std::vector<CompilerOption>& map_csp_options();
 // model was built: the time limit covers both. `compiler_label` names the model in reasons,
 // e.g. "Edge-CSP (Sec. 4)".
 // The option values were checked by run_compiler (check_options).
-CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options,
-                            StopCondition& clock, std::string_view compiler_label);
+CompileResult solve_map_csp(MapCspModel& model, const CompileOptions& options, StopCondition& clock,
+                            std::string_view compiler_label);
 
 // A complete compiler building a `Model` (EdgeCspModel or LocationCspModel) for each structure
 // and solving it with solve_map_csp.
@@ -214,9 +214,7 @@ class MapCspCompiler final : public Compiler {
   std::string name() const override { return name_; }
   std::string description() const override { return description_; }
   bool is_complete() const override { return true; }
-  const std::vector<CompilerOption>& declared_options() const override {
-    return map_csp_options();
-  }
+  const std::vector<CompilerOption>& declared_options() const override { return map_csp_options(); }
   CompileResult compile(const Structure& structure, const CompileOptions& options) const override {
     StopCondition clock(options);  // started before the model is built: the limit covers it
     Model model(structure, chosen_acyclicity_check(options), &clock);

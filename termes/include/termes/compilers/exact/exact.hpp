@@ -13,8 +13,8 @@ namespace termes {
 
 // One greedy disassembly: a map, or undecided (stuck or a limit). `removal_order`, if not
 // null, receives what it removed, in order.
-using GreedyDisassembly = std::function<CompileResult(
-    const Structure&, const CompileOptions&, std::vector<Index>* removal_order)>;
+using GreedyDisassembly = std::function<CompileResult(const Structure&, const CompileOptions&,
+                                                      std::vector<Index>* removal_order)>;
 
 // The greedy phases exact runs before its solver. They are BFD compilers (bfd/greedy.hpp), a
 // library that builds on this one, so the registry (bfd/registry.cpp) hands them over.

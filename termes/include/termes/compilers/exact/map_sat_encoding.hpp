@@ -127,8 +127,10 @@ class MapSatEncoding {
     for (LocationEdges::Id e = 0; e < edges_.count(); ++e) {
       const Index a = edges_.first(e), b = edges_.second(e);
       if (!remaining.is_location(a) || !remaining.is_location(b)) continue;
-      if (value(static_cast<int>(e) + 1)) map.set_edge(a, b);
-      else map.set_edge(b, a);
+      if (value(static_cast<int>(e) + 1))
+        map.set_edge(a, b);
+      else
+        map.set_edge(b, a);
     }
     return map;
   }
