@@ -47,8 +47,8 @@ class EdgeCspModel final : public MapCspModel {
 
   std::size_t directed_edges(csp::Variable x, csp::Value v,
                              std::array<DirectedEdge, 4>& edges) const override;
-  // Sum of the two endpoints' breadth-first distances from the start.
   bool forbid_edge(csp::Pruner& pruner, Index from, Index to) const override;
+  // Sum of the two endpoints' breadth-first distances from the start.
   std::uint64_t closeness_to_start(csp::Variable x) const override;
   std::string search_space() const override;
 
