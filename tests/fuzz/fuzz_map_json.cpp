@@ -8,6 +8,8 @@
 #include <exception>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "fuzz_support.hpp"
 #include "termes/construction/probability_check.hpp"
 #include "termes/io/map_json.hpp"
