@@ -112,7 +112,20 @@ struct Neighbourhood {
   bool is_start = false;
   bool is_exit = false;
 };
-Neighbourhood neighbourhood(const GridNeighbours& grid, Index location);
+// Inline: breadth-first disassembly gathers one for every candidate it tries, in its hot loop.
+inline Neighbourhood neighbourhood(const GridNeighbours& grid, Index location) {
+  const Structure& structure = grid.structure();
+  Neighbourhood result{location, grid(location)};
+  result.is_start = structure.is_start(location);
+  result.is_exit = structure.is_exit(location);
+  for (const Direction d : all_directions) {
+    const Index n = result.neighbours[static_cast<unsigned>(d)];
+    if (n == no_index) continue;
+    result.present |= direction_bit(d);
+    if (structure.traversable(location, n)) result.traversable |= direction_bit(d);
+  }
+  return result;
+}
 inline Neighbourhood neighbourhood(const Structure& structure, Index location) {
   return neighbourhood(GridNeighbours(structure), location);
 }
