@@ -1,7 +1,6 @@
 #include "termes/construction/construction_quality.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "termes/construction/optimization.hpp"
-#include "termes/model/grid.hpp"
 
 namespace termes {
 
@@ -52,25 +50,44 @@ ConstructionQuality construction_quality(const TransitionGraph& graph, const Str
 
 ConstructionQuality uniform_construction_quality(const Structure& s, const Map& map,
                                                  std::uint32_t robots) {
-  // In a topological order of the traversable map edges, each location passes P / (its number
-  // of traversable children) to each child: P of Sec. 8 for uniform choices.
-  const auto walkable = [&](Index from, Direction, Index to) {
-    return map.points(from, to) && s.traversable(from, to);
+  // Kahn's algorithm over the traversable map edges, each location passing P / (its number of
+  // traversable children) to each child: P of Sec. 8 for uniform choices. Written out rather
+  // than topological_order_or_cycle over a filtered LocationGraph: exact's default objective
+  // runs this on every candidate map, and the graph view, which evaluates the edge filter
+  // (map and heights) in each of its passes, made exact 1.3 to 2 times slower on buildable
+  // structures of 3,000 to 100,000 locations (termes-bench, 2026-12-17).
+  std::vector<std::uint8_t> waiting(s.cell_count(), 0), children(s.cell_count(), 0);
+  const auto walkable = [&](Index from, Index to) {
+    return to != no_index && map.points(from, to) && s.traversable(from, to);
   };
-  const LocationGraph traversable_map(s, AnyLocation{}, walkable);
-  const TopologicalOrderOrCycle sorted = topological_order_or_cycle(traversable_map);
-  if (!sorted.acyclic())
-    throw std::invalid_argument(
-        "uniform_construction_quality: the map has a cycle of traversable edges");
-  const std::vector<Index>& order = sorted.order;
+  for (Index v = 0; v < s.cell_count(); ++v) {
+    if (!s.is_location(v)) continue;
+    for (const Direction d : all_directions) {
+      const Index n = s.neighbour(v, d);
+      if (!walkable(v, n)) continue;
+      ++children[v];
+      ++waiting[n];
+    }
+  }
   std::vector<double> visiting(s.cell_count(), 0.0);
   visiting[s.start()] = 1.0;
-  for (const Index v : order) {
-    const DirectionMask children = traversable_map.out_directions(v);
-    const double share = children != 0 ? visiting[v] / std::popcount(children) : 0.0;
-    for_each_direction(children,
-                       [&](Direction d) { visiting[traversable_map.step(v, d)] += share; });
+  std::vector<Index> order;
+  order.reserve(s.location_count());
+  for (Index v = 0; v < s.cell_count(); ++v)
+    if (s.is_location(v) && waiting[v] == 0) order.push_back(v);
+  for (std::size_t head = 0; head < order.size(); ++head) {
+    const Index v = order[head];
+    const double share = children[v] > 0 ? visiting[v] / children[v] : 0.0;
+    for (const Direction d : all_directions) {
+      const Index n = s.neighbour(v, d);
+      if (!walkable(v, n)) continue;
+      visiting[n] += share;
+      if (--waiting[n] == 0) order.push_back(n);
+    }
   }
+  if (order.size() != s.location_count())
+    throw std::invalid_argument(
+        "uniform_construction_quality: the map has a cycle of traversable edges");
   return quality_from_visits(s, robots, [&](auto&& visit) {
     for (const Index v : order) visit(v, visiting[v]);
   });
