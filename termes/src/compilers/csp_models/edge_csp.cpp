@@ -18,8 +18,9 @@ class SinkSourceCondition final : public csp::PartialConstraint {
       : PartialConstraint("sink/source condition", std::move(scope)), model_(model) {
     const Structure& s = model.structure();
     neighbourhoods_.resize(s.cell_count());
+    const GridNeighbours grid(s);
     for (Index i = 0; i < s.cell_count(); ++i)
-      if (s.is_location(i)) neighbourhoods_[i] = neighbourhood(s, i);
+      if (s.is_location(i)) neighbourhoods_[i] = neighbourhood(grid, i);
   }
 
   bool on_assign(const csp::DomainView& domains, csp::Variable x, csp::Value v) override {

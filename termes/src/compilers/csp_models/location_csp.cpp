@@ -11,10 +11,11 @@ LocationCspModel::LocationCspModel(const Structure& structure, AcyclicityCheck a
       variable_of_(structure.cell_count(), ~std::uint32_t{0}) {
   csp::Model& model = csp_model();
   model.reserve(structure.location_count(), 2 * structure.location_count());
+  const GridNeighbours grid(structure);
   for (Index v = 0; v < structure.cell_count(); ++v) {
     if (!structure.is_location(v)) continue;
     if (stop_building()) return;
-    const Neighbourhood here = neighbourhood(structure, v);
+    const Neighbourhood here = neighbourhood(grid, v);
     const std::vector<DirectionMask> choices = locally_valid_choices(here);
     if (choices.empty()) {
       mark_unbuildable(explain_no_valid_choice(structure, v, here));

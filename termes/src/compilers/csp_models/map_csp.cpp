@@ -409,9 +409,10 @@ void MapCspModel::mark_unbuildable(std::string reason) {
 }
 
 bool MapCspModel::check_local_validity() {
+  const GridNeighbours grid(structure_);
   for (Index v = 0; v < structure_.cell_count(); ++v) {
     if (!structure_.is_location(v)) continue;
-    const Neighbourhood here = neighbourhood(structure_, v);
+    const Neighbourhood here = neighbourhood(grid, v);
     if (locally_valid_choices(here).empty()) {
       mark_unbuildable(explain_no_valid_choice(structure_, v, here));
       return false;
