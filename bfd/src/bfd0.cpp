@@ -4,17 +4,36 @@
 namespace termes::bfd {
 
 BreadthFirstConnectivity::BreadthFirstConnectivity(const DisassemblyState& state)
-    : state_(state), searcher_(state.structure().cell_count()) {}
+    : state_(state), reached_(state.structure().cell_count(), 0) {}
+
+std::size_t BreadthFirstConnectivity::count_reachable(Index excluded) {
+  const Structure& structure = state_.structure();
+  const GridNeighbours& grid = state_.grid();
+  // The excluded location is marked as reached up front, so the loop never enters it.
+  if (excluded != no_index) reached_[excluded] = 1;
+  queue_.assign(1, structure.start());
+  reached_[structure.start()] = 1;
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const Index v = queue_[head];
+    for (const Index w : grid(v))
+      if (w != no_index && !reached_[w] && state_.is_unremoved_location(w) &&
+          structure.traversable(v, w)) {
+        reached_[w] = 1;
+        queue_.push_back(w);
+      }
+  }
+  for (const Index v : queue_) reached_[v] = 0;
+  if (excluded != no_index) reached_[excluded] = 0;
+  return queue_.size();
+}
 
 bool BreadthFirstConnectivity::unremoved_part_connected() {
-  const Index start = state_.structure().start();
-  return state_.is_unremoved_location(start) &&
-         searcher_.search(unremoved_traversable_graph(state_), start) == state_.remaining();
+  return state_.is_unremoved_location(state_.structure().start()) &&
+         count_reachable(no_index) == state_.remaining();
 }
 
 bool BreadthFirstConnectivity::keeps_connected(const RemovalNeighbourhood& candidate) {
-  const std::size_t reached = searcher_.search(
-      unremoved_traversable_graph(state_, candidate.location), state_.structure().start());
+  const std::size_t reached = count_reachable(candidate.location);
   ++searches_;
   vertices_visited_ += reached;
   return reached + 1 == state_.remaining();

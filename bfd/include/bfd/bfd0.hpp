@@ -4,9 +4,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "bfd/disassembly.hpp"
-#include "bfd/unremoved_graph.hpp"
 #include "termes/compilers/compiler.hpp"
 
 namespace termes::bfd {
@@ -14,6 +14,10 @@ namespace termes::bfd {
 // Removing v keeps the unremoved part connected iff a breadth-first search from the start that
 // avoids v reaches all other unremoved locations. Keeps no state about the removals, so it also
 // serves searches that undo removals (DisassemblyState::restore_last) without being told.
+// The search is written out here rather than run by boost::breadth_first_visit over the grid
+// layer's LocationGraph: it is the whole of bfd0's time, and the generic graph, with its filters
+// and edge iterators, made bfd0 1.15-1.3 times slower (docs/results.md, "The redesign of the
+// house").
 class BreadthFirstConnectivity {
  public:
   explicit BreadthFirstConnectivity(const DisassemblyState& state);
@@ -23,8 +27,13 @@ class BreadthFirstConnectivity {
   void add_statistics(CompileStatistics& statistics) const;
 
  private:
+  // The number of unremoved locations reachable from the start along traversable steps that
+  // avoid `excluded` (no_index: avoid nothing).
+  std::size_t count_reachable(Index excluded);
+
   const DisassemblyState& state_;
-  BreadthFirstSearcher searcher_;
+  std::vector<std::uint8_t> reached_;  // per cell; all 0 between searches
+  std::vector<Index> queue_;           // the reached locations of the last search, in order
   std::uint64_t searches_ = 0;
   std::uint64_t vertices_visited_ = 0;
 };

@@ -1,7 +1,7 @@
 // The traversable graph of the unremoved locations ("the unvisited structure" of Sec. 6): the
 // grid layer's implicit location graph (termes/model/grid.hpp) with the removed locations
-// filtered out. Used with boost::breadth_first_visit by bfd0 (a count) and bfd (a spanning
-// tree), and by the connectivity check before disassembly.
+// filtered out. Used with boost::breadth_first_visit by bfd (a spanning tree) and by the
+// connectivity check before disassembly.
 #pragma once
 
 #include "bfd/removal_state.hpp"
