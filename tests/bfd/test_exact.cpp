@@ -324,7 +324,8 @@ TEST_CASE("exact proves the unbuildable families and explains why", "[exact]") {
 
 TEST_CASE("exact stops at limits with undecided and says where", "[exact]") {
   // A bay beside the bottom border (a raised 3 x 3 block reached over a two-cell ramp): no
-  // certificate applies, and the solver needs thousands of conflicts to prove it unbuildable.
+  // certificate applies, and without the start-rectangle clauses (which refute it at once) the
+  // solver needs thousands of conflicts to prove it unbuildable.
   std::string text;
   for (std::uint32_t r = 0; r < 30; ++r) {
     for (std::uint32_t c = 0; c < 30; ++c) {
@@ -340,6 +341,7 @@ TEST_CASE("exact stops at limits with undecided and says where", "[exact]") {
   CompileOptions options;
   options.node_limit = 20;
   options.parameters.emplace("explain-seconds", "0");
+  options.parameters.emplace("rectangles", "off");
   const CompileResult r = run_compiler(compiler("exact"), s, options);
   CHECK(r.status == CompileStatus::undecided);
   CHECK_THAT(r.reason, Catch::Contains("node limit"));

@@ -185,11 +185,14 @@ TEST_CASE("the compile seed reaches the SAT solver, and the verdict does not dep
   CHECK(conflict_counts.size() > 1);
 }
 
-TEST_CASE("sat stops at its limits with undecided", "[sat]") {
-  // A bay: a raised 3 x 3 block reached by a two-cell ramp from the north, beside the bottom
-  // border. No map exists, but the solver needs thousands of conflicts to prove it.
+namespace {
+
+// A bay: a raised 3 x 3 block reached by a two-cell ramp from the north, beside the bottom border
+// of an n x n square of height 2 (start in the north-west corner, exit in the south-east one).
+// Robots would have to enter and leave it on the same side: no map exists, and no certificate
+// says so.
+Structure bay_beside_the_border(std::uint32_t n) {
   std::string text;
-  const std::uint32_t n = 40;
   for (std::uint32_t r = 0; r < n; ++r) {
     for (std::uint32_t c = 0; c < n; ++c) {
       int h = 2;
@@ -199,9 +202,81 @@ TEST_CASE("sat stops at its limits with undecided", "[sat]") {
     }
     text += '\n';
   }
-  const Structure s = parse_structure(text, "bay");
+  return parse_structure(text, "bay");
+}
+
+}  // namespace
+
+TEST_CASE("the start-rectangle clauses refute a bay far from the start by propagation", "[sat]") {
+  // The bay's door forces a location that points back toward the start along both sides of its
+  // rectangle with the start; the clause for that corner refutes it at once, where the solver
+  // otherwise reasons across the whole rectangle, more the farther the bay lies.
+  for (const std::uint32_t n : {30u, 60u}) {
+    const Structure s = bay_beside_the_border(n);
+    REQUIRE_FALSE(find_unbuildability_certificate(s));
+    // At once, later (the default: after 1000 conflicts), never.
+    CompileOptions at_once, later, without;
+    for (CompileOptions* o : {&at_once, &later, &without})
+      o->parameters.emplace("explain-seconds", "0");
+    at_once.parameters.emplace("rectangles", "at-once");
+    without.parameters.emplace("rectangles", "off");
+    const CompileResult fast = run_compiler(sat(), s, at_once);
+    const CompileResult deferred = run_compiler(sat(), s, later);
+    const CompileResult slow = run_compiler(sat(), s, without);
+    CHECK(fast.status == CompileStatus::unbuildable);
+    CHECK(deferred.status == CompileStatus::unbuildable);
+    CHECK(slow.status == CompileStatus::unbuildable);
+    CHECK(fast.statistics.nodes <= 10);
+    CHECK(slow.statistics.nodes > 10 * fast.statistics.nodes + 40);
+    CHECK(deferred.statistics.nodes <= std::min<std::uint64_t>(slow.statistics.nodes, 1010));
+  }
+}
+
+TEST_CASE("the start-rectangle clauses change no verdict", "[sat]") {
+  // Terrain of 6 x 6 to 12 x 12 as generated (start in a corner) and with the start moved to a
+  // random location, so that the rectangles lie in all four quadrants of the start. The clauses
+  // are implied constraints: with and without them the verdicts agree (and run_compiler
+  // validates every map).
+  Random random(41);
+  int decided = 0, unbuildable = 0, moved = 0;
+  for (const std::uint32_t n : {6u, 8u, 10u, 12u})
+    for (const double holes : {0.05, 0.125, 0.25})
+      for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+        GeneratorOptions g;
+        g.size = n, g.seed = seed, g.holes = holes;
+        Structure s = generate_terrain(g).structure;
+        for (const bool move_start : {false, true}) {
+          if (move_start) {
+            const Index v = static_cast<Index>(random.below(s.cell_count()));
+            if (!s.is_location(v) || s.is_exit(v)) continue;
+            s.set_start(v);
+            ++moved;
+          }
+          CompileOptions with, without;
+          for (CompileOptions* o : {&with, &without}) o->parameters.emplace("explain-seconds", "0");
+          with.parameters.emplace("rectangles", "at-once");  // small: never 1000 conflicts
+          without.parameters.emplace("rectangles", "off");
+          const CompileResult a = run_compiler(sat(), s, with);
+          const CompileResult b = run_compiler(sat(), s, without);
+          INFO(format_structure(s));
+          REQUIRE(a.status != CompileStatus::undecided);
+          CHECK(a.status == b.status);
+          ++decided;
+          unbuildable += a.status == CompileStatus::unbuildable;
+        }
+      }
+  CHECK(decided > 450);
+  CHECK(moved > 150);
+  CHECK(unbuildable > 25);
+  CHECK(decided - unbuildable > 50);
+}
+
+TEST_CASE("sat stops at its limits with undecided", "[sat]") {
+  // Without the start-rectangle clauses the bay takes the solver thousands of conflicts.
+  const Structure s = bay_beside_the_border(40);
   CompileOptions options;
   options.parameters.emplace("explain-seconds", "0");
+  options.parameters.emplace("rectangles", "off");
   options.node_limit = 50;
   const CompileResult limited = run_compiler(sat(), s, options);
   CHECK(limited.status == CompileStatus::undecided);
@@ -210,15 +285,18 @@ TEST_CASE("sat stops at its limits with undecided", "[sat]") {
   CompileOptions cancelled;
   cancelled.cancel = &cancel;
   cancelled.parameters.emplace("explain-seconds", "0");
+  cancelled.parameters.emplace("rectangles", "off");
   CHECK(run_compiler(sat(), s, cancelled).status == CompileStatus::undecided);
   CompileOptions memory;
   memory.memory_limit_kb = 1024;  // less than the process holds already
   memory.parameters.emplace("explain-seconds", "0");
+  memory.parameters.emplace("rectangles", "off");
   const CompileResult by_memory = run_compiler(sat(), s, memory);
   CHECK(by_memory.status == CompileStatus::undecided);
   CHECK_THAT(by_memory.reason, Catch::Contains("memory limit of 1 MB reached"));
   CompileOptions unlimited;
   unlimited.parameters.emplace("explain-seconds", "0");
+  unlimited.parameters.emplace("rectangles", "off");
   const CompileResult decided = run_compiler(sat(), s, unlimited);
   CHECK(decided.status == CompileStatus::unbuildable);
   CHECK(decided.statistics.nodes > 50);

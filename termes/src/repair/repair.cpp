@@ -199,6 +199,8 @@ class RepairFormula {
     MapSatEncodingOptions options;
     options.traversable_ways = false;  // stated below, over the chosen heights
     options.face_switches = face_switches;
+    // The same premise as the switch bounds: every location's conditions.
+    options.start_rectangles = face_switches;
     return options;
   }
   // The literal "v has its k-th candidate height"; 0 stands for "true" (a fixed location).

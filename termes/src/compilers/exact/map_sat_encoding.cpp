@@ -147,7 +147,68 @@ bool MapSatEncoding::write(ClauseSink& sink, StopCondition* stop) {
     write_location(sink, v);
     if (options_.block_cycles) write_block_cycle(sink, v);
   }
+  if (!options_.defer_rectangles) write_rectangles(sink);
   return true;
+}
+
+bool MapSatEncoding::rectangles_apply() const {
+  return structure_.exits().size() == 1 && !options_.location_selectors && absent_.empty();
+}
+
+namespace {
+
+// Calls f(dy, dx, r, c) for every rectangle with `corner` at one corner and (r, c) at the
+// opposite one, r = corner row + dy i, c = corner column + dx j with i, j >= 1, whose four sides
+// (the corner's row and column, and those of (r, c)) are runs of locations. In time linear in
+// the rectangles' cells: the runs of each row and column from the corner's are counted once.
+template <typename F>
+void for_each_rectangle_from(const Structure& s, Index corner, F&& f) {
+  const auto rows = static_cast<std::int64_t>(s.rows()), cols = static_cast<std::int64_t>(s.cols());
+  const auto is_location = [&](std::int64_t r, std::int64_t c) {
+    return r >= 0 && c >= 0 && r < rows && c < cols &&
+           s.is_location(s.index(static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(c)));
+  };
+  // The number of locations in a straight line after (r, c), stepping by (dr, dc).
+  const auto run = [&](std::int64_t r, std::int64_t c, std::int64_t dr, std::int64_t dc) {
+    std::int64_t k = 0;
+    while (is_location(r + (k + 1) * dr, c + (k + 1) * dc)) ++k;
+    return k;
+  };
+  const Cell at = s.cell(corner);
+  const std::int64_t r0 = at.row, c0 = at.col;
+  std::vector<std::int64_t> row_runs, column_runs;
+  for (const std::int64_t dy : {-1, 1})
+    for (const std::int64_t dx : {-1, 1}) {
+      const std::int64_t down = run(r0, c0, dy, 0), across = run(r0, c0, 0, dx);
+      row_runs.assign(static_cast<std::size_t>(down) + 1, 0);
+      for (std::int64_t i = 1; i <= down; ++i) row_runs[i] = run(r0 + dy * i, c0, 0, dx);
+      column_runs.assign(static_cast<std::size_t>(across) + 1, 0);
+      for (std::int64_t j = 1; j <= across; ++j) column_runs[j] = run(r0, c0 + dx * j, dy, 0);
+      for (std::int64_t i = 1; i <= down; ++i)
+        for (std::int64_t j = 1; j <= std::min(across, row_runs[i]); ++j)
+          if (column_runs[j] >= i) f(dy, dx, r0 + dy * i, c0 + dx * j);
+    }
+}
+
+}  // namespace
+
+std::uint64_t MapSatEncoding::write_rectangles(ClauseSink& sink) const {
+  if (!options_.start_rectangles || !rectangles_apply()) return 0;
+  guard_.clear();
+  std::uint64_t written = 0;
+  const Structure& s = structure_;
+  const auto at = [&](std::int64_t r, std::int64_t c) {
+    return s.index(static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(c));
+  };
+  // The corner opposite the start: not both of its side edges out of it.
+  for_each_rectangle_from(
+      s, s.start(), [&](std::int64_t dy, std::int64_t dx, std::int64_t r, std::int64_t c) {
+        const Index v = at(r, c);
+        const std::array<Literal, 2> clause{-points(v, at(r, c - dx)), -points(v, at(r - dy, c))};
+        emit(sink, clause);
+        ++written;
+      });
+  return written;
 }
 
 void MapSatEncoding::write_block_cycle(ClauseSink& sink, Index centre) const {

@@ -31,6 +31,13 @@ const std::vector<CompilerOption>& sat_options() {
        {},
        {}},
       {"blocks", "no directed eight-cycle around any inner location", {"off", "on"}, "off", {}, {}},
+      {"rectangles",
+       "one exit: no corner of a rectangle from the start sends both side edges back; "
+       "deferred: added once 1000 conflicts have not decided",
+       {"deferred", "at-once", "off"},
+       "deferred",
+       {},
+       {}},
       {"configuration",
        "CaDiCaL's configuration",
        {"default", "plain", "sat", "unsat"},
@@ -114,6 +121,9 @@ MapSatEncodingOptions encoding_options(const CompileOptions& options) {
   encoding.face_switches_on_squares = implied != "large-faces";
   encoding.traversable_faces = implied == "traversable-faces";
   encoding.block_cycles = sat_option(options, "blocks") == "on";
+  const std::string_view rectangles = sat_option(options, "rectangles");
+  encoding.start_rectangles = rectangles != "off";
+  encoding.defer_rectangles = rectangles == "deferred";
   encoding.face_switches_both_ways = implied == "both-ways";
   return encoding;
 }
@@ -212,8 +222,27 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   const auto solve_begin = std::chrono::steady_clock::now();
   std::uint64_t cuts = 0;
   SatSolver::Outcome outcome;
+  // The rectangle clauses cost memory (one binary clause per location on open ground, 25%
+  // more at 10^6 locations) and are only needed where the solver does not find a map at once:
+  // they are added, between solves, once this many conflicts have not decided.
+  constexpr std::uint64_t rectangles_after_conflicts = 1000;
+  bool rectangles_pending =
+      sat_option(options, "rectangles") == "deferred" && encoding.rectangles_apply();
+  std::uint64_t rectangle_clauses = 0;
   for (;;) {
+    if (rectangles_pending) {
+      if (solver->conflicts() >= rectangles_after_conflicts) {
+        rectangle_clauses = encoding.write_rectangles(*solver);
+        rectangles_pending = false;
+      } else {
+        solver->limit_next_solve(
+            static_cast<int>(rectangles_after_conflicts - solver->conflicts()));
+      }
+    }
     outcome = solver->solve();
+    if (outcome == SatSolver::Outcome::stopped && rectangles_pending &&
+        !clock.should_stop_now(solver->conflicts()))
+      continue;  // the conflict budget before the rectangles ran out
     if (outcome != SatSolver::Outcome::satisfiable) break;
     Map map = encoding.decode([&](Literal l) { return solver->value(l); });
     if (!encoding.roles_on_outer_face())
@@ -235,6 +264,7 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
                  {"faces", static_cast<double>(encoding.face_count())},
                  {"conflicts", static_cast<double>(solver->conflicts())},
                  {"cycle_cuts", static_cast<double>(cuts)},
+                 {"rectangle_clauses", static_cast<double>(rectangle_clauses)},
                  {"encode_seconds", encode_seconds},
                  {"encoded_peak_rss_kb", static_cast<double>(encoded_peak_rss_kb)},
                  {"solve_seconds", solve_seconds}};

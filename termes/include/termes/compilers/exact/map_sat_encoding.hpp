@@ -60,6 +60,16 @@ struct MapSatEncodingOptions {
   // cycle bounding its four unit squares is not directed either (two clauses): implied by the
   // four faces and the local conditions at the centre (docs/compilers.md, "sat").
   bool block_cycles = false;
+  // With one exit: for every rectangle of the grid with the start at one corner whose four sides
+  // are runs of locations, the opposite corner does not send both of its side edges out of it
+  // (one binary clause per such corner; docs/compilers.md, "sat", proves it from the switch
+  // count of the rectangle's boundary). Unit propagation then refutes at once what the solver
+  // otherwise learns by reasoning across the whole rectangle, as around a bay far from the
+  // start. Written by write() unless deferred, for the caller to add between solves
+  // (write_rectangles). They hold only with one exit, every location's conditions and no absent
+  // locations.
+  bool start_rectangles = true;
+  bool defer_rectangles = false;
   // Guard the local conditions of each location by a selector variable: the clause is active
   // when the selector is assumed true. For explaining unbuildability by a core of locations.
   bool location_selectors = false;
@@ -102,6 +112,12 @@ class MapSatEncoding {
   // Whether guard_by_presence was called, and the absence literal of v (0: always present).
   bool guarded() const { return !absent_.empty(); }
   Literal absent(Index v) const { return absent_.empty() ? 0 : absent_[v]; }
+
+  // Whether the start-rectangle clauses hold here (one exit, no selectors, no absent locations), and
+  // writing them (nothing if they do not hold): at any time, before or after write(). Returns
+  // the number of clauses written.
+  bool rectangles_apply() const;
+  std::uint64_t write_rectangles(ClauseSink& sink) const;
 
   // The literal "the edge between neighbours a and b points from a to b".
   Literal points(Index from, Index to) const;
