@@ -38,10 +38,13 @@ const std::vector<CompilerOption>& sat_options() {
        "deferred",
        {},
        {}},
+      // "sat" (CaDiCaL always in its stable mode): on terrain with few holes it cut the slowest
+      // of 90 structures at 200 x 200 from 1.8 s to 0.8 s and changed nothing elsewhere
+      // (docs/results.md).
       {"configuration",
        "CaDiCaL's configuration",
        {"default", "plain", "sat", "unsat"},
-       "default",
+       "sat",
        {},
        {}},
       // CaDiCaL alone knows its option names: apply_cadical_options checks them.
