@@ -22,9 +22,9 @@ run --compiler sat --family flat,random-buildable,random-unbuildable --sizes 100
     --time-limit 300 --csv "$out/sat-fig4-1000.csv"
 
 # The encoding's variants on the structures that are hard for it (few holes, 150 x 150).
-for variant in rectangles=deferred rectangles=off rectangles=at-once implied=switches implied=none implied=both-ways implied=large-faces \
-               implied=traversable-faces blocks=on phases=none configuration=default \
-               configuration=unsat; do
+for variant in rectangles=deferred rectangles=off rectangles=at-once implied=switches \
+               implied=none implied=both-ways implied=large-faces implied=traversable-faces \
+               blocks=on phases=none configuration=default configuration=unsat; do
   run --compiler sat --family terrain --holes 0.01 --sizes 150 --runs 10 --time-limit 60 \
       --set "$variant" --csv "$out/variant-${variant//=/-}.csv"
 done

@@ -208,6 +208,12 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   // The seed of CaDiCaL's random choices (its random walks when it rephases): seed S is
   // CaDiCaL's seed S - 1, so that the default seed 1 is CaDiCaL's own default 0.
   solver->set_option("seed", static_cast<int>((options.seed - 1) % (std::uint64_t{1} << 31)));
+  // CaDiCaL's first clause-database reduction comes after 300 conflicts; it ends in a garbage
+  // collection of the whole formula that briefly holds the clause list twice (at 10^6 locations
+  // 110 MB, which made terrain peak at 1.016 KiB per location). The learned clauses of these
+  // formulas are few and short next to their millions of original ones, so reducing later costs
+  // nothing: with 3000 the terrain of docs/results.md is decided faster and within 0.89 KiB.
+  solver->set_option("reduceint", 3000);
   apply_cadical_options(*solver, std::string(sat_option(options, "cadical")));
   solver->reserve(encoding.variable_count());
   if (!encoding.write(*solver, &clock)) {
