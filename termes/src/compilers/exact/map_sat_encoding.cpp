@@ -32,17 +32,17 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
     throw std::invalid_argument(
         "the traversable faces are drawn from the target heights: they need the traversable "
         "ways of the encoding itself");
-  const LocationGraphFaces& faces = location_graph_faces_.faces.emplace(structure, edges_);
+  const LocationGraphFaces& faces = location_graph_faces_.faces.emplace(structure, *edges_);
   face_count_ = faces.count();
   roles_on_outer_face_ = on_outer_face(faces, structure.start());
   for (const Index e : structure.exits()) roles_on_outer_face_ &= on_outer_face(faces, e);
 
-  std::size_t next = edges_.count() + 1;
+  std::size_t next = edges_->count() + 1;
   location_graph_faces_.skip.assign(faces.count(), 0);
   allocate_auxiliaries(location_graph_faces_, next);
   if (options_.face_switches && options_.traversable_faces) {
     // A face of T is one of G if all its darts bound the same face of G, of the same length.
-    const LocationGraphFaces& t = traversable_faces_.faces.emplace(structure, edges_, true);
+    const LocationGraphFaces& t = traversable_faces_.faces.emplace(structure, *edges_, true);
     traversable_faces_.skip.assign(t.count(), 0);
     for (LocationGraphFaces::Id f = 0; f < t.count(); ++f) {
       const std::span<const Dart> walk = t.walk(f);
@@ -80,7 +80,7 @@ void MapSatEncoding::allocate_auxiliaries(FaceSystem& system, std::size_t& next)
 
 Literal MapSatEncoding::points(Index from, Index to) const {
   const Direction d = direction_between(structure_, from, to);
-  const LocationEdges::Id e = edges_.toward(from, d);
+  const LocationEdges::Id e = edges().toward(from, d);
   const auto variable = static_cast<Literal>(e) + 1;
   return d == Direction::east || d == Direction::south ? variable : -variable;
 }

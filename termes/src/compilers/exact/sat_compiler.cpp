@@ -225,6 +225,7 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   if (phases == "away-from-start" || (phases == "hints" && hints.removal_order.empty()))
     set_away_from_start_phases(structure, encoding, *solver);
   if (phases == "hints") set_hint_phases(structure, encoding, *solver, hints.removal_order);
+  encoding.release_edges();
   const double encode_seconds = seconds_since(encode_begin);
   const std::uint64_t encoded_peak_rss_kb = peak_rss_kb();
 
@@ -241,7 +242,9 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   for (;;) {
     if (rectangles_pending) {
       if (solver->conflicts() >= rectangles_after_conflicts) {
+        encoding.restore_edges();
         rectangle_clauses = encoding.write_rectangles(*solver);
+        encoding.release_edges();
         rectangles_pending = false;
       } else {
         solver->limit_next_solve(
@@ -256,6 +259,7 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
     Map map = encoding.decode([&](Literal l) { return solver->value(l); });
     if (!encoding.roles_on_outer_face())
       if (const auto cycle = find_directed_cycle(structure, map)) {
+        encoding.restore_edges();
         solver->add_clause(encoding.cycle_cut(*cycle));
         ++cuts;
         continue;

@@ -88,7 +88,16 @@ class MapSatEncoding {
   MapSatEncoding(const Structure& structure, const MapSatEncodingOptions& options = {});
 
   const Structure& structure() const { return structure_; }
-  const LocationEdges& edges() const { return edges_; }
+  // Throws std::bad_optional_access while released.
+  const LocationEdges& edges() const { return edges_.value(); }
+  // The edge table (16 bytes per cell: 1.6% of the peak at 10^6 locations) is not needed while
+  // only the solver works: a caller may release it after write() and the phases, and must
+  // restore it (rebuilt from the structure, the same numbering) before anything that names
+  // edges: points, cycle_cut, write_rectangles (decode does without).
+  void release_edges() { edges_.reset(); }
+  void restore_edges() {
+    if (!edges_) edges_.emplace(structure_);
+  }
   std::size_t face_count() const { return face_count_; }
 
   // Writes every clause to `sink`, once: the faces are then released (at 10^6 locations they
@@ -140,13 +149,21 @@ class MapSatEncoding {
   template <typename Value>
   Map decode(const Structure& remaining, Value&& value) const {
     Map map(remaining);
-    for (LocationEdges::Id e = 0; e < edges_.count(); ++e) {
-      const Index a = edges_.first(e), b = edges_.second(e);
-      if (!remaining.is_location(a) || !remaining.is_location(b)) continue;
-      if (value(static_cast<int>(e) + 1))
-        map.set_edge(a, b);
-      else
-        map.set_edge(b, a);
+    // The edges in LocationEdges' numbering (cells in index order, east before south), walked
+    // without its table: the table may be released while the solver still holds the model.
+    LocationEdges::Id e = 0;
+    for (Index a = 0; a < structure_.cell_count(); ++a) {
+      if (!structure_.is_location(a)) continue;
+      for (const Direction d : {Direction::east, Direction::south}) {
+        const Index b = structure_.neighbour(a, d);
+        if (b == no_index) continue;
+        const bool east_or_south = value(static_cast<int>(e++) + 1);
+        if (!remaining.is_location(a) || !remaining.is_location(b)) continue;
+        if (east_or_south)
+          map.set_edge(a, b);
+        else
+          map.set_edge(b, a);
+      }
     }
     return map;
   }
@@ -197,7 +214,7 @@ class MapSatEncoding {
 
   const Structure& structure_;
   MapSatEncodingOptions options_;
-  LocationEdges edges_;
+  std::optional<LocationEdges> edges_;
   FaceSystem location_graph_faces_;  // G's, until write()
   FaceSystem traversable_faces_;     // T's, until write(), if options_.traversable_faces
   std::size_t face_count_ = 0;
