@@ -161,30 +161,6 @@ TEST_CASE("sat decides terrain with holes and cliffs, both ways", "[sat][terrain
   CHECK(unbuildable > 0);
 }
 
-TEST_CASE("the compile seed reaches the SAT solver, and the verdict does not depend on it",
-          "[sat][terrain]") {
-  // Terrain 40 x 40, holes 0.02, seed 27: unbuildable, and about 21,500 conflicts to prove it,
-  // enough for CaDiCaL's random walks (seeded by CompileOptions::seed) to change the search.
-  GeneratorOptions generator;
-  generator.size = 40;
-  generator.seed = 27;
-  generator.holes = 0.02;
-  const Structure s = generate(Family::terrain, generator).structure;
-  std::set<std::uint64_t> conflict_counts;
-  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-    INFO(seed);
-    CompileOptions options;
-    options.parameters.emplace("explain-seconds", "0");
-    options.seed = seed;
-    const CompileResult r = run_compiler(sat(), s, options);
-    CHECK(r.status == CompileStatus::unbuildable);
-    conflict_counts.insert(r.statistics.nodes);
-    // The same seed, the same search.
-    CHECK(run_compiler(sat(), s, options).statistics.nodes == r.statistics.nodes);
-  }
-  CHECK(conflict_counts.size() > 1);
-}
-
 namespace {
 
 // A bay: a raised 3 x 3 block reached by a two-cell ramp from the north, beside the bottom border
@@ -206,6 +182,28 @@ Structure bay_beside_the_border(std::uint32_t n) {
 }
 
 }  // namespace
+
+TEST_CASE("the compile seed reaches the SAT solver, and the verdict does not depend on it",
+          "[sat][terrain]") {
+  // A bay in a 40 x 40 square: without the start-rectangle clauses (which refute it at once) about
+  // 21,000 conflicts to prove it unbuildable, enough for CaDiCaL's random choices (seeded by
+  // CompileOptions::seed) to change the search.
+  const Structure s = bay_beside_the_border(40);
+  std::set<std::uint64_t> conflict_counts;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    INFO(seed);
+    CompileOptions options;
+    options.parameters.emplace("explain-seconds", "0");
+    options.parameters.emplace("rectangles", "off");
+    options.seed = seed;
+    const CompileResult r = run_compiler(sat(), s, options);
+    CHECK(r.status == CompileStatus::unbuildable);
+    conflict_counts.insert(r.statistics.nodes);
+    // The same seed, the same search.
+    CHECK(run_compiler(sat(), s, options).statistics.nodes == r.statistics.nodes);
+  }
+  CHECK(conflict_counts.size() > 1);
+}
 
 TEST_CASE("the start-rectangle clauses refute a bay far from the start by propagation", "[sat]") {
   // The bay's door forces a location that points back toward the start along both sides of its
