@@ -95,6 +95,8 @@ CompileOptions options_for(const Compiler& compiler, const ParameterChoice& choi
       value = choice.pick(6, {"default", "plain", "sat", "unsat"});
     else if (name == "acyclicity")
       value = choice.pick(8, {acyclicity_check_names[0], acyclicity_check_names[1]});
+    else if (name == "rectangles")  // the bits of acyclicity: no compiler declares both
+      value = choice.pick(8, {"at-once", "deferred", "off"});
     else if (name == "variable-ordering")
       value = csp_variable_ordering_names[(choice.bits >> 10) & 3u];
     else if (name == "value-ordering")
