@@ -188,6 +188,25 @@ class LocationGraph {
   // The directions of the edges leaving / entering the vertex v.
   DirectionMask out_directions(Index v) const { return directions(v, false); }
   DirectionMask in_directions(Index v) const { return directions(v, true); }
+  // Calls f(w) for every edge v -> w for which wanted(w) holds, asking wanted(w) before the
+  // filters: a search that has already reached w then pays nothing for the edge (no height
+  // look-up for TraversableStep).
+  template <typename Wanted, typename F>
+  void for_each_wanted_out_neighbour(Index v, Wanted&& wanted, F&& f) const {
+    if constexpr (is_edges_by_mask<EdgeFilter>) {
+      for_each_direction(
+          out_directions(v),
+          [&](Direction d) {
+            if (const Index w = step(v, d); wanted(w)) f(w);
+          });
+    } else {
+      const std::array<Index, 4> n = grid_(v);
+      for (const Direction d : all_directions) {
+        const Index w = n[static_cast<unsigned>(d)];
+        if (w != no_index && wanted(w) && keep_vertex_(w) && keep_edge_(v, d, w)) f(w);
+      }
+    }
+  }
 
  private:
   DirectionMask directions(Index v, bool incoming) const {
@@ -390,11 +409,22 @@ inline constexpr std::uint32_t unreached_distance = ~std::uint32_t{0};
 // once) in g; unreached_distance for cells not reached.
 template <typename Graph>
 std::vector<std::uint32_t> breadth_first_distances(const Graph& g, std::span<const Index> sources) {
+  // Written out, with the distances as the only marks and asked before the edge filter: over
+  // boost::breadth_first_visit, with a colour map of its own and every filter evaluated, the
+  // distances that exact's greedy phases and the sat phases start from cost about twice as much.
   std::vector<std::uint32_t> distance(g.cell_count(), unreached_distance);
+  std::vector<Index> queue(sources.begin(), sources.end());
   for (const Index v : sources) distance[v] = 0;
-  BreadthFirstSearcher(g.cell_count()).search(g, sources, [&](Index parent, Index child) {
-    distance[child] = distance[parent] + 1;
-  });
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Index v = queue[head];
+    const std::uint32_t next = distance[v] + 1;
+    g.for_each_wanted_out_neighbour(
+        v, [&](Index w) { return distance[w] == unreached_distance; },
+        [&](Index w) {
+          distance[w] = next;
+          queue.push_back(w);
+        });
+  }
   return distance;
 }
 template <typename Graph>
