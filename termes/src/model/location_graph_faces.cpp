@@ -8,17 +8,14 @@ namespace termes {
 
 LocationEdges::LocationEdges(const Structure& s)
     : cols_(s.cols()), east_(s.cell_count(), none), south_(s.cell_count(), none) {
-  const std::size_t n = s.cell_count();
-  for (Index i = 0; i < n; ++i) {
-    if (!s.is_location(i)) continue;
-    for (const Direction d : {Direction::east, Direction::south}) {
-      if (s.neighbour(i, d) == no_index) continue;
-      if (first_.size() >= (std::size_t{1} << 31))
-        throw std::length_error("the structure has too many neighbouring pairs (2^31 or more)");
-      (d == Direction::east ? east_ : south_)[i] = static_cast<Id>(first_.size());
-      first_.push_back(i);
-    }
-  }
+  for_each_in_order(
+      s,
+      [&](Index a, Direction d, Index) {
+        if (first_.size() >= (std::size_t{1} << 31))
+          throw std::length_error("the structure has too many neighbouring pairs (2^31 or more)");
+        (d == Direction::east ? east_ : south_)[a] = static_cast<Id>(first_.size());
+        first_.push_back(a);
+      });
 }
 
 LocationEdges::Id LocationEdges::toward(Index i, Direction d) const {

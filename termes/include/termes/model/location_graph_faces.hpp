@@ -26,6 +26,18 @@ class LocationEdges {
   // Throws std::length_error if the structure has 2^31 edges or more.
   explicit LocationEdges(const Structure& structure);
 
+  // Calls f(a, d, b) for every pair of neighbouring locations, b east or south (d) of a, in the order
+  // of the edges' numbers (cells in index order, east before south): the numbering without the
+  // table, for a caller that has released it.
+  template <typename F>
+  static void for_each_in_order(const Structure& structure, F&& f) {
+    for (Index a = 0; a < structure.cell_count(); ++a) {
+      if (!structure.is_location(a)) continue;
+      for (const Direction d : {Direction::east, Direction::south})
+        if (const Index b = structure.neighbour(a, d); b != no_index) f(a, d, b);
+    }
+  }
+
   std::size_t count() const { return first_.size(); }
   // The edge from i to its east (south) neighbour, or none.
   Id east(Index i) const { return east_[i]; }

@@ -149,22 +149,16 @@ class MapSatEncoding {
   template <typename Value>
   Map decode(const Structure& remaining, Value&& value) const {
     Map map(remaining);
-    // The edges in LocationEdges' numbering (cells in index order, east before south), walked
-    // without its table: the table may be released while the solver still holds the model.
+    // Without the edge table, which may be released while the solver still holds the model.
     LocationEdges::Id e = 0;
-    for (Index a = 0; a < structure_.cell_count(); ++a) {
-      if (!structure_.is_location(a)) continue;
-      for (const Direction d : {Direction::east, Direction::south}) {
-        const Index b = structure_.neighbour(a, d);
-        if (b == no_index) continue;
-        const bool east_or_south = value(static_cast<int>(e++) + 1);
-        if (!remaining.is_location(a) || !remaining.is_location(b)) continue;
-        if (east_or_south)
-          map.set_edge(a, b);
-        else
-          map.set_edge(b, a);
-      }
-    }
+    LocationEdges::for_each_in_order(structure_, [&](Index a, Direction, Index b) {
+      const bool east_or_south = value(static_cast<int>(e++) + 1);
+      if (!remaining.is_location(a) || !remaining.is_location(b)) return;
+      if (east_or_south)
+        map.set_edge(a, b);
+      else
+        map.set_edge(b, a);
+    });
     return map;
   }
   // The clause excluding a directed cycle (locations in the order of its edges): one of its
