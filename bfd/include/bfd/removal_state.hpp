@@ -89,24 +89,36 @@ constexpr BlockerSet bit(Blocker b) { return static_cast<BlockerSet>(b); }
 constexpr bool has(BlockerSet set, Blocker b) { return (set & bit(b)) != 0; }
 const char* describe(Blocker b);
 
-// The neighbourhood of v now.
+// The neighbourhood of v now. Written out rather than built on termes::neighbourhood: this runs
+// once per candidate in the hot loop of every BFD variant and of exact's greedy phases, and the
+// grid layer's version reads the structure's role of v, one more array and cache line per
+// candidate, where the start's index and the state's own byte answer the same (cachegrind, exact
+// on random-buildable 316 x 316: 10% more first-level data misses in the whole run; see
+// docs/results.md, "The redesign of the house").
 inline RemovalNeighbourhood neighbourhood(const DisassemblyState& state, Index v) {
-  RemovalNeighbourhood n{termes::neighbourhood(state.grid(), v)};
-  for_each_direction(n.present, [&](Direction d) {
-    if (state.is_unremoved_location(n.neighbours[static_cast<unsigned>(d)]))
-      n.unremoved |= direction_bit(d);
-  });
+  const Structure& structure = state.structure();
+  RemovalNeighbourhood n;
+  n.location = v;
+  n.neighbours = state.neighbours(v);
+  n.is_start = v == structure.start();
+  n.is_exit = state.is_exit(v);
+  for (const Direction d : all_directions) {
+    const Index w = n.neighbours[static_cast<unsigned>(d)];
+    if (w == no_index) continue;
+    n.present |= direction_bit(d);
+    if (state.is_unremoved_location(w)) n.unremoved |= direction_bit(d);
+    if (structure.traversable(v, w)) n.traversable |= direction_bit(d);
+  }
   return n;
 }
 
 // All the local conditions (everything but connectivity) that block the candidate now; 0 if
 // none. (Direction bits: north 1, east 2, south 4, west 8.)
 inline BlockerSet local_blockers(const DisassemblyState& state, const RemovalNeighbourhood& n) {
-  const Structure& s = state.structure();
   const unsigned removed = n.removed();
   BlockerSet blockers = 0;
-  if (n.location == s.start() && state.remaining() > 1) blockers |= bit(Blocker::start_goes_last);
-  if (state.is_exit(n.location)) {
+  if (n.is_start && state.remaining() > 1) blockers |= bit(Blocker::start_goes_last);
+  if (n.is_exit) {
     if (removed != 0) blockers |= bit(Blocker::exit_beside_removed);
   } else if ((removed & n.traversable) == 0) {
     blockers |= bit(Blocker::no_traversable_step);

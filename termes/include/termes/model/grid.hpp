@@ -499,9 +499,11 @@ TopologicalOrderOrCycle topological_order_or_cycle(
         static_cast<std::uint8_t>(std::popcount(static_cast<unsigned>(g.in_directions(v))));
     return in_degree[v];
   };
-  if (first != no_index && count_in_degree(first) == 0) pending.push_back(first);
+  std::size_t vertex_count = 0;
+  if (first != no_index && (++vertex_count, count_in_degree(first) == 0)) pending.push_back(first);
   for (Index v = 0; v < n; ++v)
-    if (v != first && g.has_vertex(v) && count_in_degree(v) == 0) pending.push_back(v);
+    if (v != first && g.has_vertex(v) && (++vertex_count, count_in_degree(v) == 0))
+      pending.push_back(v);
   const auto release_successors = [&](Index u) {
     for_each_direction(g.out_directions(u), [&](Direction d) {
       const Index v = g.step(u, d);
@@ -518,10 +520,11 @@ TopologicalOrderOrCycle topological_order_or_cycle(
       release_successors(u);
     }
   }
+  // Everything ordered: acyclic, without another pass over the cells.
+  if (order.size() == vertex_count) return result;
   Index u = no_index;
   for (Index v = 0; v < n && u == no_index; ++v)
     if (in_degree[v] > 0) u = v;
-  if (u == no_index) return result;
   std::vector<std::uint32_t> step_seen(n, 0);  // 1 + position in the walk
   std::vector<Index> walk;
   while (step_seen[u] == 0) {
