@@ -155,6 +155,10 @@ bool MapSatEncoding::rectangles_apply() const {
   return structure_.exits().size() == 1 && !options_.location_selectors && absent_.empty();
 }
 
+bool MapSatEncoding::rectangles_deferred() const {
+  return options_.start_rectangles && options_.defer_rectangles && rectangles_apply();
+}
+
 namespace {
 
 // Calls f(dy, dx, r, c) for every rectangle with `corner` at one corner and (r, c) at the

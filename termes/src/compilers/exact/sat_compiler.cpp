@@ -236,8 +236,7 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
   // more at 10^6 locations) and are only needed where the solver does not find a map at once:
   // they are added, between solves, once this many conflicts have not decided.
   constexpr std::uint64_t rectangles_after_conflicts = 1000;
-  bool rectangles_pending =
-      sat_option(options, "rectangles") == "deferred" && encoding.rectangles_apply();
+  bool rectangles_pending = encoding.rectangles_deferred();
   std::uint64_t rectangle_clauses = 0;
   for (;;) {
     if (rectangles_pending) {

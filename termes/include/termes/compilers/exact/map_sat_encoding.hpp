@@ -127,6 +127,9 @@ class MapSatEncoding {
   // the number of clauses written.
   bool rectangles_apply() const;
   std::uint64_t write_rectangles(ClauseSink& sink) const;
+  // Whether write() left clauses for the caller's write_rectangles: the options ask for the
+  // start-rectangle clauses, deferred, and they hold here.
+  bool rectangles_deferred() const;
 
   // The literal "the edge between neighbours a and b points from a to b".
   Literal points(Index from, Index to) const;
