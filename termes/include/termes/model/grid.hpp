@@ -188,6 +188,23 @@ class LocationGraph {
   // The directions of the edges leaving / entering the vertex v.
   DirectionMask out_directions(Index v) const { return directions(v, false); }
   DirectionMask in_directions(Index v) const { return directions(v, true); }
+  // The heads of the edges leaving v by Direction, no_index where there is none: what an
+  // out-edge iterator walks.
+  std::array<Index, 4> out_neighbours(Index v) const {
+    if constexpr (is_edges_by_mask<EdgeFilter>) {
+      std::array<Index, 4> n{no_index, no_index, no_index, no_index};
+      for_each_direction(out_directions(v),
+                         [&](Direction d) { n[static_cast<unsigned>(d)] = step(v, d); });
+      return n;
+    } else {
+      std::array<Index, 4> n = grid_(v);
+      for (const Direction d : all_directions) {
+        Index& w = n[static_cast<unsigned>(d)];
+        if (w != no_index && !(keep_vertex_(w) && keep_edge_(v, d, w))) w = no_index;
+      }
+      return n;
+    }
+  }
   // Calls f(w) for every edge v -> w for which wanted(w) holds, asking wanted(w) before the
   // filters: a search that has already reached w then pays nothing for the edge (no height
   // look-up for TraversableStep).
@@ -243,7 +260,10 @@ inline LocationGraph<AnyLocation, TraversableStep> traversable_graph(const Struc
   return LocationGraph<AnyLocation, TraversableStep>(structure, {}, {&structure});
 }
 
-// The out-edges of one vertex.
+// The out-edges of one vertex. It holds the heads themselves, gathered once, rather than a
+// direction mask and the graph: Boost.Graph's searches dereference every edge, and a step
+// from a direction there made bfd's spanning-tree searches 1.15-1.5 times slower
+// (docs/results.md, "The redesign of the house").
 template <typename Graph>
 class LocationOutEdgeIterator
     : public boost::iterator_facade<LocationOutEdgeIterator<Graph>, GridEdge,
@@ -252,24 +272,29 @@ class LocationOutEdgeIterator
   LocationOutEdgeIterator() = default;
   // The first out-edge of v.
   LocationOutEdgeIterator(const Graph& graph, Index v)
-      : graph_(&graph), v_(v), remaining_(graph.out_directions(v)) {}
+      : v_(v), heads_(graph.out_neighbours(v)), direction_(0) {
+    skip_absent();
+  }
   // Past the last out-edge of v.
   explicit LocationOutEdgeIterator(Index v) : v_(v) {}
 
  private:
   friend class boost::iterator_core_access;
-  GridEdge dereference() const {
-    return {v_, graph_->step(v_, static_cast<Direction>(
-                                     std::countr_zero(static_cast<unsigned>(remaining_))))};
-  }
+  GridEdge dereference() const { return {v_, heads_[direction_]}; }
   bool equal(const LocationOutEdgeIterator& other) const {
-    return v_ == other.v_ && remaining_ == other.remaining_;
+    return v_ == other.v_ && direction_ == other.direction_;
   }
-  void increment() { remaining_ &= static_cast<DirectionMask>(remaining_ - 1); }
+  void increment() {
+    ++direction_;
+    skip_absent();
+  }
+  void skip_absent() {
+    while (direction_ < 4 && heads_[direction_] == no_index) ++direction_;
+  }
 
-  const Graph* graph_ = nullptr;
   Index v_ = no_index;
-  DirectionMask remaining_ = 0;
+  std::array<Index, 4> heads_{no_index, no_index, no_index, no_index};
+  unsigned direction_ = 4;
 };
 
 template <typename V, typename E>
