@@ -462,7 +462,8 @@ std::vector<std::uint32_t> breadth_first_distances(const Graph& g, Index source)
 // memory page at every step, while the stack stays among nearby cells. Hand-written over the
 // view rather than with boost::breadth_first_visit: it is the validator's loop as it was before
 // the grid layer (one flag byte per cell, no colour map, no visitor), and docs/results.md
-// ("Grid layer") measures the validator with it.
+// ("Grid layer") measures the validator with it. The mark is asked before the filters, as in
+// breadth_first_distances: exact's certificates search with a vertex filter and TraversableStep.
 template <typename Graph>
 std::vector<std::uint8_t> reachable_from(const Graph& g, std::span<const Index> sources) {
   std::vector<std::uint8_t> seen(g.cell_count(), 0);
@@ -472,10 +473,12 @@ std::vector<std::uint8_t> reachable_from(const Graph& g, std::span<const Index> 
   while (!stack.empty()) {
     const Index u = stack.back();
     stack.pop_back();
-    for_each_direction(g.out_directions(u), [&](Direction d) {
-      const Index v = g.step(u, d);
-      if (!seen[v]) seen[v] = 1, stack.push_back(v);
-    });
+    g.for_each_wanted_out_neighbour(
+        u, [&](Index v) { return seen[v] == 0; },
+        [&](Index v) {
+          seen[v] = 1;
+          stack.push_back(v);
+        });
   }
   return seen;
 }
