@@ -553,6 +553,8 @@ TopologicalOrderOrCycle topological_order_or_cycle(
   Index u = no_index;
   for (Index v = 0; v < n && u == no_index; ++v)
     if (in_degree[v] > 0) u = v;
+  // Not reached when `first` is a vertex, as it must be; a guard should it not be.
+  if (u == no_index) return result;
   std::vector<std::uint32_t> step_seen(n, 0);  // 1 + position in the walk
   std::vector<Index> walk;
   while (step_seen[u] == 0) {
