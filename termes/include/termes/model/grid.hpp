@@ -528,10 +528,13 @@ TopologicalOrderOrCycle topological_order_or_cycle(
     return in_degree[v];
   };
   std::size_t vertex_count = 0;
-  if (first != no_index && (++vertex_count, count_in_degree(first) == 0)) pending.push_back(first);
+  const auto add_vertex = [&](Index v) {
+    ++vertex_count;
+    if (count_in_degree(v) == 0) pending.push_back(v);
+  };
+  if (first != no_index) add_vertex(first);
   for (Index v = 0; v < n; ++v)
-    if (v != first && g.has_vertex(v) && (++vertex_count, count_in_degree(v) == 0))
-      pending.push_back(v);
+    if (v != first && g.has_vertex(v)) add_vertex(v);
   const auto release_successors = [&](Index u) {
     for_each_direction(g.out_directions(u), [&](Direction d) {
       const Index v = g.step(u, d);
