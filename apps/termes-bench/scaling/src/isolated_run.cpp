@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -23,6 +24,8 @@
 
 #include <fmt/format.h>
 
+#include "termes/io/structure_format.hpp"
+
 namespace termes::scaling {
 
 namespace {
@@ -33,12 +36,15 @@ double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
-// The child reports to the parent through a pipe, one line per message:
-//   "generated LOCATIONS BRICKS"  the structure exists; compilation starts now
+// The two children of a run share one report pipe, one line per message (each line is a single
+// write below PIPE_BUF, so the lines of the two never interleave):
+//   "generator-error MESSAGE"     the generator: an exception ended generation
+//   "generated LOCATIONS BRICKS"  the compiling child has the structure; compilation starts now
 //   "result STATUS SECONDS"       run_compiler returned (and the validator accepted any map)
-//   "error MESSAGE"               an exception ended the run; MESSAGE is made one line
+//   "error MESSAGE"               the compiling child: an exception ended the run
+// MESSAGE is made one line and cut to fit one write.
 void write_message(int fd, const std::string& message) {
-  const std::string line = message + '\n';
+  const std::string line = message.substr(0, PIPE_BUF - 1) + '\n';
   std::size_t written = 0;
   while (written < line.size()) {
     const ssize_t n = write(fd, line.data() + written, line.size() - written);
@@ -53,11 +59,34 @@ std::string one_line(std::string text) {
   return text;
 }
 
+// Writes all of `bytes`; false if the reader has gone.
+bool write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+// Reads until end of file.
+std::string read_all(int fd) {
+  std::string bytes;
+  char chunk[65536];
+  for (;;) {
+    const ssize_t n = read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return bytes;
+    bytes.append(chunk, static_cast<std::size_t>(n));
+  }
+}
+
 // The peak memory of a run is that of compiling and validating (with the structure in memory),
-// not of generating: the unbuildable families' certificates take several times a compiler's
-// memory. So the generator's freed memory goes back to the system and the high-water mark
-// restarts from the current resident set (Linux >= 4.0, proc(5) "clear_refs" value 5). Where that
-// file cannot be written, the peak of the whole run is reported instead.
+// not of reading the structure's text or of the warm-up. So freed memory goes back to the system
+// and the high-water mark restarts from the current resident set (Linux >= 4.0, proc(5)
+// "clear_refs" value 5). Where that file cannot be written, the peak of the whole compiling
+// child is reported instead.
 void restart_peak_rss() {
   malloc_trim(0);
   const int fd = open("/proc/self/clear_refs", O_WRONLY | O_CLOEXEC);
@@ -66,30 +95,84 @@ void restart_peak_rss() {
   close(fd);
 }
 
-// Runs in the forked child and never returns. Only _exit: the parent's buffered output and
-// static objects belong to the parent.
-[[noreturn]] void run_child(const RunRequest& request, int report_fd, pid_t parent) {
-  // If the bench itself is killed (Ctrl-C, a cluster's time limit), the run goes with it.
+// What both children do first. If the bench itself is killed (Ctrl-C, a cluster's time limit),
+// the run goes with it. Compilers must not print; should one do so anyway, keep it out of the
+// CSV on stdout.
+void enter_child(const RunRequest& request, pid_t parent) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(1);
-  // Compilers must not print; should one do so anyway, keep it out of the CSV on stdout.
   dup2(STDERR_FILENO, STDOUT_FILENO);
   if (request.memory_limit_mb > 0) {
     const rlim_t bytes = static_cast<rlim_t>(request.memory_limit_mb) * 1024 * 1024;
     const rlimit limit{bytes, bytes};
     setrlimit(RLIMIT_AS, &limit);
   }
+}
+
+GeneratorOptions generator_options(const RunRequest& request) {
+  GeneratorOptions generator;
+  generator.size = request.size;
+  generator.seed = request.seed;
+  generator.max_height = request.max_height;
+  generator.holes = request.holes;
+  generator.exits = request.exits;
+  return generator;
+}
+
+// The generating child. It writes the structure to `structure_fd` in the text format, after a
+// line with the text's length in bytes, so that the compiling child can tell a complete
+// structure from a generator that died while writing. Runs in the forked child and never
+// returns; only _exit, because the parent's buffered output and static objects are the
+// parent's.
+[[noreturn]] void run_generator(const RunRequest& request, int structure_fd, int report_fd,
+                                pid_t parent) {
+  enter_child(request, parent);
+  // A compiling child that has died closes the pipe; the run's report is then its own.
+  std::signal(SIGPIPE, SIG_IGN);
+  try {
+    const std::string text =
+        format_structure(generate(request.family, generator_options(request)).structure);
+    write_all(structure_fd, fmt::format("{}\n", text.size()));
+    write_all(structure_fd, text);
+  } catch (const std::bad_alloc&) {
+    write_message(report_fd, "generator-error out of memory (std::bad_alloc)");
+    _exit(3);
+  } catch (const std::exception& e) {
+    write_message(report_fd, "generator-error " + one_line(e.what()));
+    _exit(3);
+  } catch (...) {
+    write_message(report_fd, "generator-error an exception of unknown type");
+    _exit(3);
+  }
+  _exit(0);
+}
+
+// The structure the generating child wrote, or nothing if it wrote less than it announced (it
+// failed, and says why itself).
+std::optional<Structure> receive_structure(int structure_fd) {
+  const std::string bytes = read_all(structure_fd);
+  const auto newline = bytes.find('\n');
+  if (newline == std::string::npos) return std::nullopt;
+  const std::size_t length = std::strtoull(bytes.c_str(), nullptr, 10);
+  if (bytes.size() - newline - 1 != length) return std::nullopt;
+  return parse_structure(std::string_view(bytes).substr(newline + 1), "the generated structure");
+}
+
+// The compiling child: a fork of the bench, not of the generator, so that the compiler starts
+// from the heap of a process that has done nothing yet, as `termes compile` does. Inside the
+// generator's process a compiler would run on the heap the certificate search left behind, and
+// its times would depend on the allocator's state after generation rather than on the compiler
+// (results.md, "The redesign of the house"). Never returns.
+[[noreturn]] void run_compiling_child(const RunRequest& request, int structure_fd, int report_fd,
+                                      pid_t parent) {
+  enter_child(request, parent);
   int exit_code = 0;
   try {
-    GeneratorOptions generator;
-    generator.size = request.size;
-    generator.seed = request.seed;
-    generator.max_height = request.max_height;
-    generator.holes = request.holes;
-    generator.exits = request.exits;
-    Structure structure = generate(request.family, generator).structure;
-    write_message(report_fd, fmt::format("generated {} {}", structure.location_count(),
-                                         structure.brick_count()));
+    std::optional<Structure> structure = receive_structure(structure_fd);
+    close(structure_fd);
+    if (!structure) _exit(4);
+    write_message(report_fd, fmt::format("generated {} {}", structure->location_count(),
+                                         structure->brick_count()));
     CompileOptions options;
     options.seed = request.seed;
     options.parameters = request.parameters;
@@ -101,13 +184,14 @@ void restart_peak_rss() {
       // A fresh process pays once for lazy symbol binding, the allocator's first pages and
       // copy-on-write faults: a few hundred microseconds that would swamp the small sizes.
       // Compiling the family's smallest structure first pays them outside the measurement.
-      generator.size = minimum_size(request.family);
-      run_compiler(*request.compiler, generate(request.family, generator).structure, options);
+      GeneratorOptions smallest = generator_options(request);
+      smallest.size = minimum_size(request.family);
+      run_compiler(*request.compiler, generate(request.family, smallest).structure, options);
     }
     restart_peak_rss();
     // No time limit for the compiler itself: the parent kills the run at the limit, so that a
     // run past it is always a `timeout`, never an `undecided` that depends on the compiler.
-    const CompileResult result = run_compiler(*request.compiler, structure, options);
+    const CompileResult result = run_compiler(*request.compiler, *structure, options);
     write_message(report_fd, fmt::format("result {} {:.17g}", to_string(result.status),
                                          result.statistics.seconds));
   } catch (const std::bad_alloc&) {
@@ -123,7 +207,7 @@ void restart_peak_rss() {
   _exit(exit_code);
 }
 
-// What the parent learnt from the child's messages.
+// What the parent learnt from the children's messages.
 struct ChildReport {
   bool generated = false;
   std::uint64_t locations = 0;
@@ -131,6 +215,7 @@ struct ChildReport {
   std::optional<RunStatus> status;
   double seconds = 0;
   std::string error;
+  std::string generator_error;
 
   void read_line(std::string_view line) {
     const auto space = line.find(' ');
@@ -147,6 +232,8 @@ struct ChildReport {
       if (gap != std::string::npos) seconds = std::strtod(rest.c_str() + gap + 1, nullptr);
     } else if (kind == "error") {
       error = rest;
+    } else if (kind == "generator-error") {
+      generator_error = rest;
     }
   }
 };
@@ -159,6 +246,30 @@ std::string describe_signal(int signal_number) {
   return text;
 }
 
+// Why a child ended badly, from its own message or else its wait status; empty if it exited 0.
+std::string describe_failure(const std::string& message, int wait_status) {
+  if (!message.empty()) return message;
+  if (WIFSIGNALED(wait_status)) return describe_signal(WTERMSIG(wait_status));
+  if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) != 0)
+    return fmt::format("exited with status {}", WEXITSTATUS(wait_status));
+  return "";
+}
+
+void close_both(const int fds[2]) {
+  close(fds[0]);
+  close(fds[1]);
+}
+
+// Forks a child that runs `body` (which never returns); throws std::system_error if it cannot.
+template <typename Body>
+pid_t fork_child(Body&& body) {
+  std::fflush(nullptr);  // or the child's copy of unwritten output could appear twice
+  const pid_t child = fork();
+  if (child < 0) throw std::system_error(errno, std::generic_category(), "termes-bench: fork");
+  if (child == 0) body();
+  return child;
+}
+
 }  // namespace
 
 RunRecord run_isolated(const RunRequest& request, const RunWatcher& watcher) {
@@ -169,23 +280,43 @@ RunRecord run_isolated(const RunRequest& request, const RunWatcher& watcher) {
   record.run = request.run;
   record.seed = request.seed;
 
-  int pipe_fds[2];
-  if (pipe2(pipe_fds, O_CLOEXEC) != 0)
+  // Two children: one generates the structure and passes it on through `structure_pipe`, the
+  // other compiles it; both report through `report_pipe`.
+  int report_pipe[2];
+  int structure_pipe[2];
+  if (pipe2(report_pipe, O_CLOEXEC) != 0)
     throw std::system_error(errno, std::generic_category(), "termes-bench: pipe");
-  std::fflush(nullptr);  // or the child's copy of unwritten output could appear twice
-  const pid_t parent = getpid();
-  const pid_t child = fork();
-  if (child < 0) {
+  if (pipe2(structure_pipe, O_CLOEXEC) != 0) {
     const int error = errno;
-    close(pipe_fds[0]);
-    close(pipe_fds[1]);
-    throw std::system_error(error, std::generic_category(), "termes-bench: fork");
+    close_both(report_pipe);
+    throw std::system_error(error, std::generic_category(), "termes-bench: pipe");
   }
-  if (child == 0) {
-    close(pipe_fds[0]);
-    run_child(request, pipe_fds[1], parent);
+  const pid_t parent = getpid();
+  pid_t generator = -1;
+  pid_t compiler = -1;
+  try {
+    generator = fork_child([&] {
+      close(report_pipe[0]);
+      close(structure_pipe[0]);
+      run_generator(request, structure_pipe[1], report_pipe[1], parent);
+    });
+    compiler = fork_child([&] {
+      close(report_pipe[0]);
+      close(structure_pipe[1]);
+      run_compiling_child(request, structure_pipe[0], report_pipe[1], parent);
+    });
+  } catch (...) {
+    close_both(report_pipe);
+    close_both(structure_pipe);
+    if (generator > 0) {
+      kill(generator, SIGKILL);
+      while (waitpid(generator, nullptr, 0) < 0 && errno == EINTR) {
+      }
+    }
+    throw;
   }
-  close(pipe_fds[1]);
+  close_both(structure_pipe);
+  close(report_pipe[1]);
 
   ChildReport report;
   std::string pending;  // bytes after the last complete line
@@ -201,7 +332,7 @@ RunRecord run_isolated(const RunRequest& request, const RunWatcher& watcher) {
     if (report.generated && !report.status && request.time_limit_seconds > 0 && !killed_at_limit) {
       const double remaining = request.time_limit_seconds - compiling_for;
       if (remaining <= 0) {
-        kill(child, SIGKILL);
+        kill(compiler, SIGKILL);
         killed_at_limit = true;
         seconds_at_kill = compiling_for;
       } else {
@@ -213,14 +344,14 @@ RunRecord run_isolated(const RunRequest& request, const RunWatcher& watcher) {
       watcher(report.generated ? RunPhase::compiling : RunPhase::generating,
               report.generated ? compiling_for : seconds_between(started, now));
     }
-    pollfd readable{pipe_fds[0], POLLIN, 0};
+    pollfd readable{report_pipe[0], POLLIN, 0};
     const int ready = poll(&readable, 1, wait_ms);
     if (ready < 0 && errno != EINTR) break;
     if (ready <= 0) continue;
     char chunk[4096];
-    const ssize_t got = read(pipe_fds[0], chunk, sizeof chunk);
+    const ssize_t got = read(report_pipe[0], chunk, sizeof chunk);
     if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) break;  // the child has exited (or closed the pipe)
+    if (got <= 0) break;  // both children have exited (or closed the pipe)
     pending.append(chunk, static_cast<std::size_t>(got));
     for (std::size_t end; (end = pending.find('\n')) != std::string::npos;) {
       const bool was_generated = report.generated;
@@ -229,19 +360,23 @@ RunRecord run_isolated(const RunRequest& request, const RunWatcher& watcher) {
       pending.erase(0, end + 1);
     }
   }
-  close(pipe_fds[0]);
+  close(report_pipe[0]);
   const double ended_after = report.generated ? seconds_between(compile_started, Clock::now()) : 0;
 
-  int wait_status = 0;
-  rusage usage{};
-  while (wait4(child, &wait_status, 0, &usage) < 0 && errno == EINTR) {
+  int generator_status = 0;
+  while (waitpid(generator, &generator_status, 0) < 0 && errno == EINTR) {
   }
+  int compiler_status = 0;
+  rusage usage{};
+  while (wait4(compiler, &compiler_status, 0, &usage) < 0 && errno == EINTR) {
+  }
+  // The compiling child's peak alone: the generator's memory (the certificates of the
+  // unbuildable families take far more than most compilers) is not the run's.
   record.peak_rss_kb = static_cast<std::uint64_t>(usage.ru_maxrss);  // KiB on Linux
   record.locations = report.locations;
   record.bricks = report.bricks;
 
-  const bool exited_cleanly = WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0;
-  const std::string phase = report.generated ? "" : "while generating the structure: ";
+  const bool exited_cleanly = WIFEXITED(compiler_status) && WEXITSTATUS(compiler_status) == 0;
   if (report.status && exited_cleanly) {
     record.status = *report.status;
     record.seconds = report.seconds;
@@ -251,14 +386,18 @@ RunRecord run_isolated(const RunRequest& request, const RunWatcher& watcher) {
   } else {
     record.status = RunStatus::crash;
     record.seconds = ended_after;
-    if (!report.error.empty())
-      record.note = phase + report.error;
-    else if (WIFSIGNALED(wait_status))
-      record.note = phase + describe_signal(WTERMSIG(wait_status));
-    else if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) != 0)
-      record.note = phase + fmt::format("exited with status {}", WEXITSTATUS(wait_status));
-    else
-      record.note = phase + "ended without reporting a result";
+    std::string reason;
+    if (!report.generated) {
+      // The generator's own failure explains a compiling child that never had a structure.
+      reason = describe_failure(report.generator_error, generator_status);
+      if (!reason.empty()) reason = "while generating the structure: " + reason;
+    }
+    if (reason.empty()) {
+      reason = describe_failure(report.error, compiler_status);
+      if (!report.generated && !reason.empty())
+        reason = "while receiving the generated structure: " + reason;
+    }
+    record.note = reason.empty() ? "ended without reporting a result" : reason;
   }
   return record;
 }

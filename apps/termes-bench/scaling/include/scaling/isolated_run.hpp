@@ -1,7 +1,9 @@
-// One run of a compiler in a child process of its own (fork), so that a crash, a runaway
-// allocation or a run past the time limit cannot take down the bench. The child generates the
-// structure, compiles it with run_compiler (which validates any map) and reports through a pipe;
-// the parent kills it with SIGKILL at the time limit and reads its peak resident set with wait4.
+// One run of a compiler in child processes of its own (fork), so that a crash, a runaway
+// allocation or a run past the time limit cannot take down the bench. One child generates the
+// structure and hands it, in the text format, to a second child forked from the bench, which
+// compiles it with run_compiler (which validates any map) on a heap the generator never touched
+// and reports through a pipe. The parent kills the compiling child with SIGKILL at the time limit
+// and reads its peak resident set with wait4.
 #pragma once
 
 #include <cstdint>
@@ -23,10 +25,10 @@ struct RunRequest {
   std::uint32_t run = 1;
   std::uint64_t seed = 1;
   Height max_height = 7;
-  // Counted from the moment the structure is generated: the warm-up, compilation and
-  // validation. 0: none.
+  // Counted from the moment the compiling child has the structure: the warm-up, compilation
+  // and validation. 0: none.
   double time_limit_seconds = 0;
-  std::uint64_t memory_limit_mb = 0;  // RLIMIT_AS of the child; 0: none
+  std::uint64_t memory_limit_mb = 0;  // RLIMIT_AS of each child; 0: none
   // Compile the family's smallest structure once before the measured compilation (inside the
   // time limit, outside `seconds`), so that a fresh process's one-time costs are not measured.
   bool warm_up = true;
