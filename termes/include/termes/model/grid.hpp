@@ -200,7 +200,7 @@ class LocationGraph {
       std::array<Index, 4> n = grid_(v);
       for (const Direction d : all_directions) {
         Index& w = n[static_cast<unsigned>(d)];
-        if (w != no_index && !(keep_vertex_(w) && keep_edge_(v, d, w))) w = no_index;
+        if (w != no_index && !joined(v, d, w, false)) w = no_index;
       }
       return n;
     }
@@ -220,12 +220,17 @@ class LocationGraph {
       const std::array<Index, 4> n = grid_(v);
       for (const Direction d : all_directions) {
         const Index w = n[static_cast<unsigned>(d)];
-        if (w != no_index && wanted(w) && keep_vertex_(w) && keep_edge_(v, d, w)) f(w);
+        if (w != no_index && wanted(w) && joined(v, d, w, false)) f(w);
       }
     }
   }
 
  private:
+  // The filters' one test: whether the vertex v and its neighbour w (a location, in direction
+  // d) are joined by an edge v -> w, or w -> v if `incoming`.
+  bool joined(Index v, Direction d, Index w, bool incoming) const {
+    return keep_vertex_(w) && (incoming ? keep_edge_(w, opposite(d), v) : keep_edge_(v, d, w));
+  }
   DirectionMask directions(Index v, bool incoming) const {
     if constexpr (is_edges_by_mask<EdgeFilter>) {
       return keep_vertices(v, incoming ? keep_edge_.in(v) : keep_edge_.out(v));
@@ -234,9 +239,7 @@ class LocationGraph {
       DirectionMask result = 0;
       for (const Direction d : all_directions) {
         const Index w = n[static_cast<unsigned>(d)];
-        if (w != no_index && keep_vertex_(w) &&
-            (incoming ? keep_edge_(w, opposite(d), v) : keep_edge_(v, d, w)))
-          result |= direction_bit(d);
+        if (w != no_index && joined(v, d, w, incoming)) result |= direction_bit(d);
       }
       return result;
     }
