@@ -26,6 +26,10 @@
 
 #include "termes/io/structure_format.hpp"
 
+// mimalloc's "return what is free to the system", if the program is linked with mimalloc
+// (TERMES_MIMALLOC); a weak declaration, so that a program without it gets a null pointer.
+extern "C" void mi_collect(bool force) __attribute__((weak));
+
 namespace termes::scaling {
 
 namespace {
@@ -84,10 +88,12 @@ std::string read_all(int fd) {
 
 // The peak memory of a run is that of compiling and validating (with the structure in memory),
 // not of reading the structure's text or of the warm-up. So freed memory goes back to the system
-// and the high-water mark restarts from the current resident set (Linux >= 4.0, proc(5)
-// "clear_refs" value 5). Where that file cannot be written, the peak of the whole compiling
-// child is reported instead.
+// (mimalloc keeps it resident otherwise, and malloc_trim is glibc's alone: 4 MB of the 20 MB of
+// bfd-planar at 10^6 locations) and the high-water mark restarts from the current resident set
+// (Linux >= 4.0, proc(5) "clear_refs" value 5). Where that file cannot be written, the peak of
+// the whole compiling child is reported instead.
 void restart_peak_rss() {
+  if (mi_collect) mi_collect(true);
   malloc_trim(0);
   const int fd = open("/proc/self/clear_refs", O_WRONLY | O_CLOEXEC);
   if (fd < 0) return;
