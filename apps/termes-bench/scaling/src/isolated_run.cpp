@@ -166,9 +166,10 @@ std::optional<Structure> receive_structure(int structure_fd) {
 
 // The compiling child: a fork of the bench, not of the generator, so that the compiler starts
 // from the heap of a process that has done nothing yet, as `termes compile` does. Inside the
-// generator's process a compiler would run on the heap the certificate search left behind, and
-// its times would depend on the allocator's state after generation rather than on the compiler
-// (results.md, "The redesign of the house"). Never returns.
+// generator's process a compiler would find the memory the certificate search left behind
+// already mapped (mimalloc keeps it), its times would depend on the allocator's state after
+// generation, and its peak would be the generator's (results.md, "A fresh process for every
+// compile"). Never returns.
 [[noreturn]] void run_compiling_child(const RunRequest& request, int structure_fd, int report_fd,
                                       pid_t parent) {
   enter_child(request, parent);
