@@ -40,29 +40,6 @@ double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
-// The two children of a run share one report pipe, one line per message (each line is a single
-// write below PIPE_BUF, so the lines of the two never interleave):
-//   "generator-error MESSAGE"     the generator: an exception ended generation
-//   "generated LOCATIONS BRICKS"  the compiling child has the structure; compilation starts now
-//   "result STATUS SECONDS"       run_compiler returned (and the validator accepted any map)
-//   "error MESSAGE"               the compiling child: an exception ended the run
-// MESSAGE is made one line and cut to fit one write.
-void write_message(int fd, const std::string& message) {
-  const std::string line = message.substr(0, PIPE_BUF - 1) + '\n';
-  std::size_t written = 0;
-  while (written < line.size()) {
-    const ssize_t n = write(fd, line.data() + written, line.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;  // the parent is gone; nothing to report to
-    written += static_cast<std::size_t>(n);
-  }
-}
-
-std::string one_line(std::string text) {
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text;
-}
-
 // Writes all of `bytes`; false if the reader has gone.
 bool write_all(int fd, std::string_view bytes) {
   while (!bytes.empty()) {
@@ -72,6 +49,23 @@ bool write_all(int fd, std::string_view bytes) {
     bytes.remove_prefix(static_cast<std::size_t>(n));
   }
   return true;
+}
+
+// The two children of a run share one report pipe, one line per message (each line is a single
+// write below PIPE_BUF, so the lines of the two never interleave):
+//   "generator-error MESSAGE"     the generator: an exception ended generation
+//   "generated LOCATIONS BRICKS"  the compiling child has the structure; compilation starts now
+//   "result STATUS SECONDS"       run_compiler returned (and the validator accepted any map)
+//   "error MESSAGE"               the compiling child: an exception ended the run
+// MESSAGE is made one line and cut to fit one write.
+void write_message(int fd, const std::string& message) {
+  // A failed write means the parent is gone: there is nothing to report to.
+  write_all(fd, message.substr(0, PIPE_BUF - 1) + '\n');
+}
+
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
 }
 
 // Reads until end of file.
@@ -99,6 +93,26 @@ void restart_peak_rss() {
   if (fd < 0) return;
   [[maybe_unused]] const ssize_t written = write(fd, "5", 1);
   close(fd);
+}
+
+// Runs `work` in a child; an exception it throws is reported as "KIND MESSAGE" (KIND "error" or
+// "generator-error"). Returns the child's exit status: 0, or 3 after an exception.
+template <typename Work>
+int reporting_exceptions(int report_fd, std::string_view kind, Work&& work) {
+  const auto report = [&](const std::string& what) {
+    write_message(report_fd, fmt::format("{} {}", kind, what));
+    return 3;
+  };
+  try {
+    work();
+    return 0;
+  } catch (const std::bad_alloc&) {
+    return report("out of memory (std::bad_alloc)");
+  } catch (const std::exception& e) {
+    return report(one_line(e.what()));
+  } catch (...) {
+    return report("an exception of unknown type");
+  }
 }
 
 // What both children do first. If the bench itself is killed (Ctrl-C, a cluster's time limit),
@@ -135,22 +149,12 @@ GeneratorOptions generator_options(const RunRequest& request) {
   enter_child(request, parent);
   // A compiling child that has died closes the pipe; the run's report is then its own.
   std::signal(SIGPIPE, SIG_IGN);
-  try {
+  _exit(reporting_exceptions(report_fd, "generator-error", [&] {
     const std::string text =
         format_structure(generate(request.family, generator_options(request)).structure);
     write_all(structure_fd, fmt::format("{}\n", text.size()));
     write_all(structure_fd, text);
-  } catch (const std::bad_alloc&) {
-    write_message(report_fd, "generator-error out of memory (std::bad_alloc)");
-    _exit(3);
-  } catch (const std::exception& e) {
-    write_message(report_fd, "generator-error " + one_line(e.what()));
-    _exit(3);
-  } catch (...) {
-    write_message(report_fd, "generator-error an exception of unknown type");
-    _exit(3);
-  }
-  _exit(0);
+  }));
 }
 
 // The structure the generating child wrote, or nothing if it wrote less than it announced (it
@@ -173,8 +177,7 @@ std::optional<Structure> receive_structure(int structure_fd) {
 [[noreturn]] void run_compiling_child(const RunRequest& request, int structure_fd, int report_fd,
                                       pid_t parent) {
   enter_child(request, parent);
-  int exit_code = 0;
-  try {
+  _exit(reporting_exceptions(report_fd, "error", [&] {
     std::optional<Structure> structure = receive_structure(structure_fd);
     close(structure_fd);
     if (!structure) _exit(4);
@@ -201,17 +204,7 @@ std::optional<Structure> receive_structure(int structure_fd) {
     const CompileResult result = run_compiler(*request.compiler, *structure, options);
     write_message(report_fd, fmt::format("result {} {:.17g}", to_string(result.status),
                                          result.statistics.seconds));
-  } catch (const std::bad_alloc&) {
-    write_message(report_fd, "error out of memory (std::bad_alloc)");
-    exit_code = 3;
-  } catch (const std::exception& e) {
-    write_message(report_fd, "error " + one_line(e.what()));
-    exit_code = 3;
-  } catch (...) {
-    write_message(report_fd, "error an exception of unknown type");
-    exit_code = 3;
-  }
-  _exit(exit_code);
+  }));
 }
 
 // What the parent learnt from the children's messages.
