@@ -97,9 +97,12 @@ LocationGraphFaces::LocationGraphFaces(const Structure& s, const LocationEdges& 
     outer_ = face_of_dart_[forward_dart(south)];
   else if (east != LocationEdges::none && included(east))
     outer_ = face_of_dart_[forward_dart(east)];
+  else
+    outer_ = none;  // the first location has no edge: it is a component of its own
 }
 
 bool on_outer_face(const LocationGraphFaces& faces, Index v) {
+  if (faces.outer_face() == LocationGraphFaces::none) return false;
   for (const Dart d : faces.walk(faces.outer_face()))
     if (faces.tail(d) == v) return true;
   return false;

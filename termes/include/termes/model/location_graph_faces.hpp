@@ -87,7 +87,8 @@ class LocationGraphFaces {
     return {darts_.data() + walk_start_[f], darts_.data() + walk_start_[f + 1]};
   }
   Id face_on_right_of(Dart d) const { return face_of_dart_[d]; }
-  // The unbounded face (meaningless if the structure has fewer than two locations).
+  // The unbounded face around the first location in row-major order, or `none` if that
+  // location has no edge (a component of its own, as in a structure of one location).
   Id outer_face() const { return outer_; }
 
   Index tail(Dart d) const;
@@ -101,7 +102,8 @@ class LocationGraphFaces {
   Id outer_ = 0;
 };
 
-// True iff location v lies on the outer face of G (some dart of the outer walk leaves v).
+// True iff location v lies on the outer face of G (some dart of the outer walk leaves v); false
+// where outer_face() is none.
 bool on_outer_face(const LocationGraphFaces& faces, Index v);
 
 }  // namespace termes

@@ -34,8 +34,9 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
         "ways of the encoding itself");
   const LocationGraphFaces& faces = location_graph_faces_.faces.emplace(structure, *edges_);
   face_count_ = faces.count();
-  roles_on_outer_face_ = on_outer_face(faces, structure.start());
-  for (const Index e : structure.exits()) roles_on_outer_face_ &= on_outer_face(faces, e);
+  exits_on_outer_face_ = true;
+  for (const Index e : structure.exits()) exits_on_outer_face_ &= on_outer_face(faces, e);
+  roles_on_outer_face_ = exits_on_outer_face_ && on_outer_face(faces, structure.start());
 
   std::size_t next = edges_->count() + 1;
   location_graph_faces_.skip.assign(faces.count(), 0);
@@ -63,16 +64,23 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
   variable_count_ = static_cast<int>(next - 1);
 }
 
+unsigned MapSatEncoding::rising_angle_bound(const LocationGraphFaces& faces,
+                                            LocationGraphFaces::Id f) const {
+  const auto k = static_cast<unsigned>(structure_.exits().size());
+  // Fact 9: with every exit on the outer face of G, every inner face of G has exactly two
+  // switches in a valid map, however many exits there are. T's faces keep the weaker bound.
+  return of_location_graph(faces) && exits_on_outer_face_ && f != faces.outer_face() ? 1 : k;
+}
+
 void MapSatEncoding::allocate_auxiliaries(FaceSystem& system, std::size_t& next) const {
   if (!options_.face_switches) return;
-  const auto k = static_cast<unsigned>(structure_.exits().size());
   const unsigned directions = options_.face_switches_both_ways ? 2 : 1;
   const LocationGraphFaces& faces = *system.faces;
   system.auxiliary_start.assign(faces.count(), 0);
   for (LocationGraphFaces::Id f = 0; f < faces.count(); ++f) {
     if (system.skip[f]) continue;
     system.auxiliary_start[f] = static_cast<int>(next);
-    next += directions * counter_variables(faces.walk(f).size(), k);
+    next += directions * counter_variables(faces.walk(f).size(), rising_angle_bound(faces, f));
     if (next > static_cast<std::size_t>(std::numeric_limits<int>::max() / 2))
       throw std::length_error("the structure is too large for the SAT encoding");
   }
@@ -152,7 +160,10 @@ bool MapSatEncoding::write(ClauseSink& sink, StopCondition* stop) {
 }
 
 bool MapSatEncoding::rectangles_apply() const {
-  return structure_.exits().size() == 1 && !options_.location_selectors && absent_.empty();
+  // The proof (docs/compilers.md) needs every inner face to have exactly two switches: with one
+  // exit by fact 8, with several when they all lie on the outer face (fact 9).
+  return (structure_.exits().size() == 1 || exits_on_outer_face_) && !options_.location_selectors &&
+         absent_.empty();
 }
 
 bool MapSatEncoding::rectangles_deferred() const {
@@ -360,7 +371,9 @@ void MapSatEncoding::write_face(ClauseSink& sink, const LocationGraphFaces& face
     }
   }
   if (!options_.face_switches) return;
-  const auto k = static_cast<unsigned>(structure_.exits().size());
+  const unsigned k = rising_angle_bound(faces, f);
+  if (k > 1 && f == faces.outer_face() && of_location_graph(faces) && exits_on_outer_face_)
+    write_outer_walk_sinks(sink, faces, agrees);
   if (2 * k >= walk.size()) return;
   if (walk.size() == 4) {
     if (!options_.face_switches_on_squares) return;
@@ -376,6 +389,33 @@ void MapSatEncoding::write_face(ClauseSink& sink, const LocationGraphFaces& face
   if (options_.face_switches_both_ways)
     write_at_most_switches(sink, agrees, k, true,
                            first + static_cast<int>(counter_variables(walk.size(), k)));
+}
+
+// Fact 9: walking the outer face of G, only the exits are sinks. At the angle between the dart
+// arriving at v and the one leaving it, not both walk edges point into v: one binary clause per
+// angle (a unit clause at a dead end, where the walk returns along the same edge). Written under
+// the guard of the angle's three locations: with all three present the angle lies in the outer
+// face of any smaller graph too.
+void MapSatEncoding::write_outer_walk_sinks(ClauseSink& sink, const LocationGraphFaces& faces,
+                                            std::span<const Literal> agrees) const {
+  const std::span<const Dart> walk = faces.walk(faces.outer_face());
+  const std::size_t n = walk.size();
+  const std::vector<Literal> face_guard = guard_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Dart in = walk[i], out = walk[(i + 1) % n];
+    const Index v = faces.head(in);
+    if (structure_.is_exit(v) || structure_.is_start(v)) continue;
+    guard_by_absence_of({faces.tail(in), v, faces.head(out)});
+    const Literal into_v = agrees[i], out_of_v_along_walk = agrees[(i + 1) % n];
+    if (out_of_v_along_walk == -into_v) {
+      const std::array<Literal, 1> clause{-into_v};
+      emit(sink, clause);
+    } else {
+      const std::array<Literal, 2> clause{-into_v, out_of_v_along_walk};
+      emit(sink, clause);
+    }
+  }
+  guard_ = face_guard;
 }
 
 void MapSatEncoding::write_at_most_switches(ClauseSink& sink, std::span<const Literal> agrees,

@@ -140,6 +140,10 @@ class MapSatEncoding {
 
   // True iff the start and every exit lie on the outer face: then no cycle cut is ever needed.
   bool roles_on_outer_face() const { return roles_on_outer_face_; }
+  // True iff every exit lies on the outer face of G: then, by fact 9, every inner face has
+  // exactly two switches however many exits there are, and only the exits are sinks of the
+  // outer face's walk (docs/compilers.md, "Several exits").
+  bool exits_on_outer_face() const { return exits_on_outer_face_; }
 
   // The map of a model, given the value of each edge variable (true: the edge points east or
   // south).
@@ -179,6 +183,9 @@ class MapSatEncoding {
     std::vector<int> auxiliary_start;
     std::vector<std::uint8_t> skip;
   };
+  // The most rising angles face f of `faces` has in a valid map: the number of exits k, or 1 on
+  // an inner face of G when every exit lies on the outer face (fact 9).
+  unsigned rising_angle_bound(const LocationGraphFaces& faces, LocationGraphFaces::Id f) const;
   // Numbers the counters' auxiliaries of `system` from *next on.
   void allocate_auxiliaries(FaceSystem& system, std::size_t& next) const;
   bool write_faces(ClauseSink& sink, FaceSystem& system, StopCondition* stop) const;
@@ -186,6 +193,12 @@ class MapSatEncoding {
   void write_face(ClauseSink& sink, const LocationGraphFaces& faces, LocationGraphFaces::Id f,
                   int first_auxiliary, std::vector<Literal>& agrees,
                   std::vector<Literal>& clause) const;
+  bool of_location_graph(const LocationGraphFaces& faces) const {
+    return location_graph_faces_.faces && &faces == &*location_graph_faces_.faces;
+  }
+  // Fact 9's binary clauses on the outer walk of G (`agrees`: its darts' literals).
+  void write_outer_walk_sinks(ClauseSink& sink, const LocationGraphFaces& faces,
+                              std::span<const Literal> agrees) const;
   // At most `k` of the cyclic positions i with !a[i] && a[i+1] (rising) - or, with `falling`,
   // with a[i] && !a[i+1] - by Sinz's sequential counter, on (n - 1) k auxiliaries from
   // first_auxiliary.
@@ -216,6 +229,7 @@ class MapSatEncoding {
   FaceSystem traversable_faces_;     // T's, until write(), if options_.traversable_faces
   std::size_t face_count_ = 0;
   bool roles_on_outer_face_ = false;
+  bool exits_on_outer_face_ = false;
   int variable_count_ = 0;
   int first_selector_ = 0;
   mutable std::uint64_t clause_count_ = 0;  // counted by the const helpers of write()
