@@ -122,3 +122,83 @@ TEST_CASE("certificates are sound on random small structures with holes and seve
   }
   CHECK(certified > 100);
 }
+
+TEST_CASE("a sinkless ring: a keep in a moat reached by bridges to the sides of its ring",
+          "[certificates][ring]") {
+  // The keep's outer ring runs straight along its sides (no location there may receive from
+  // both ring neighbours) and its corners have no other neighbour: it would be a directed
+  // cycle. The two bridges join it in the middle of two sides, so no cut vertex betrays it.
+  const Structure moat = parse(
+      "1S 1 1 1 1 1 1\n"
+      "1  . . 1 . . 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . 1 1 1 1 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . . . . . 1\n"
+      "1  1 1 1 1 1 1E\n");
+  CHECK_FALSE(check_exits(moat));
+  CHECK_FALSE(check_connected(moat));
+  CHECK_FALSE(check_biconnected(moat));
+  const auto c = check_sinkless_rings(moat);
+  REQUIRE(c);
+  CHECK(c->kind == CertificateKind::sinkless_ring);
+  INFO(c->reason);
+  // The ring found is a closed walk of neighbours, through no exit.
+  REQUIRE(c->locations.size() >= 4);
+  for (std::size_t i = 0; i < c->locations.size(); ++i) {
+    const Index a = c->locations[i], b = c->locations[(i + 1) % c->locations.size()];
+    CHECK_FALSE(moat.is_exit(a));
+    const Cell x = moat.cell(a), y = moat.cell(b);
+    CHECK((x.row > y.row ? x.row - y.row : y.row - x.row) +
+              (x.col > y.col ? x.col - y.col : y.col - x.col) ==
+          1);
+  }
+  CHECK_THAT(c->reason, Catch::Contains("ring") && Catch::Contains("corner"));
+  CHECK(find_unbuildability_certificate(moat)->kind == CertificateKind::sinkless_ring);
+  // A bridge to a corner of the keep gives that corner a way out: no certificate, and a map.
+  const Structure bridged = parse(
+      "1S 1 1 1 1 1 1\n"
+      "1  . . 1 . . 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . 1 1 1 1 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . 1 . . . 1\n"
+      "1  1 1 1 1 1 1E\n");
+  CHECK_FALSE(check_sinkless_rings(bridged));
+  const auto map = brute_force_map(bridged);
+  REQUIRE(map);
+  CHECK(validate_map(bridged, *map).valid());
+}
+
+TEST_CASE("sinkless rings are sound: never found where the oracle builds a map",
+          "[certificates][ring]") {
+  Random random(27);
+  int rings = 0, buildable = 0;
+  for (int round = 0; round < 8000; ++round) {
+    const std::uint32_t rows = 3 + static_cast<std::uint32_t>(random.below(3));
+    const std::uint32_t cols = 3 + static_cast<std::uint32_t>(random.below(3));
+    Structure s(rows, cols);
+    for (Index i = 0; i < s.cell_count(); ++i)
+      s.set_height(i, random.below(6) == 0 ? 0 : static_cast<Height>(1 + random.below(4) / 3));
+    std::vector<Index> locations;
+    for (Index i = 0; i < s.cell_count(); ++i)
+      if (s.is_location(i)) locations.push_back(i);
+    if (locations.size() < 4 || locations.size() > 22) continue;
+    s.set_start(locations[random.below(locations.size())]);
+    for (int k = 0; k < 1 + static_cast<int>(random.below(3)); ++k) {
+      const Index e = locations[random.below(locations.size())];
+      if (!s.is_start(e) && !s.between_two_neighbours(e)) s.add_exit(e);
+    }
+    if (s.exits().empty() || check_exits(s)) continue;
+    const auto ring = check_sinkless_rings(s);
+    const auto map = brute_force_map(s);
+    INFO(format_structure(s) << (ring ? ring->reason : ""));
+    if (map) {
+      CHECK_FALSE(ring);
+      ++buildable;
+    }
+    rings += ring.has_value();
+  }
+  CHECK(rings > 100);
+  CHECK(buildable > 800);
+}

@@ -103,7 +103,18 @@ TEST_CASE("rafts pass the cheap checks and fail Property 2 at the ramp", "[gener
     const auto c = check_forced_opposing_inputs(s);
     REQUIRE(c);
     CHECK(s.height(c->locations.front()) == 2);  // the ramp
-    CHECK(c->reason == g.unbuildable_reason);
+    // From two rafts on (n >= 12) a raft's rim is a ring that cannot be built either: its sides
+    // are straight, its corners stand above the ground, so none of its locations can receive
+    // from both rim neighbours. That certificate comes first and is the family's reason; the
+    // single raft of a smaller grid holds the exit on its rim.
+    const auto rim = check_sinkless_rings(s);
+    CHECK(rim.has_value() == (n >= 12));
+    if (rim) {
+      for (const Index v : rim->locations) CHECK(s.height(v) == 3);
+      CHECK(rim->reason == g.unbuildable_reason);
+    } else {
+      CHECK(c->reason == g.unbuildable_reason);
+    }
     CHECK(s.exits() == std::vector<Index>{s.index(n - 1, n - 1)});
   }
 }

@@ -24,6 +24,8 @@ const char* to_string(CertificateKind kind) {
       return "cut-vertex";
     case CertificateKind::forced_opposing_inputs:
       return "forced-opposing-inputs";
+    case CertificateKind::sinkless_ring:
+      return "sinkless-ring";
   }
   return "?";
 }
@@ -328,10 +330,99 @@ std::optional<UnbuildabilityCertificate> check_forced_opposing_inputs(const Stru
   return std::nullopt;
 }
 
+std::optional<UnbuildabilityCertificate> check_sinkless_rings(const Structure& s) {
+  // Darts v -> neighbour in direction d, numbered 4 v + d. From the dart arriving at v from
+  // direction `back` the ring may go on toward `ahead` iff v cannot be a sink there.
+  const auto no_sink_at = [&](Index v, Direction back, Direction ahead) {
+    if (s.is_exit(v)) return false;
+    if (s.is_start(v) || ahead == opposite(back)) return true;
+    for (const Direction d : all_directions) {
+      if (d == back || d == ahead) continue;
+      if (const Index u = s.neighbour(v, d); u != no_index && s.traversable(u, v)) return false;
+    }
+    return true;
+  };
+  const auto dart = [](Index v, Direction d) {
+    return 4 * static_cast<std::uint64_t>(v) + static_cast<unsigned>(d);
+  };
+  // Iterative depth-first search over the darts; a dart met again while on the stack closes a
+  // ring.
+  enum : std::uint8_t { unseen, on_stack, done };
+  std::vector<std::uint8_t> state(4 * static_cast<std::uint64_t>(s.cell_count()), unseen);
+  struct Frame {
+    Index head;      // the dart's head
+    Direction back;  // the direction from the head back to its tail
+    unsigned next;   // the next direction to try ahead
+  };
+  std::vector<Frame> stack;
+  for (Index root = 0; root < s.cell_count(); ++root) {
+    if (!s.is_location(root)) continue;
+    for (const Direction d0 : all_directions) {
+      const Index first_head = s.neighbour(root, d0);
+      if (first_head == no_index || state[dart(root, d0)] != unseen) continue;
+      state[dart(root, d0)] = on_stack;
+      stack.push_back({first_head, opposite(d0), 0});
+      while (!stack.empty()) {
+        Frame& top = stack.back();
+        if (top.next == 4) {
+          const Index tail = s.neighbour(top.head, top.back);
+          state[dart(tail, opposite(top.back))] = done;
+          stack.pop_back();
+          continue;
+        }
+        const auto ahead = static_cast<Direction>(top.next++);
+        const Index w = s.neighbour(top.head, ahead);
+        if (ahead == top.back || w == no_index || !no_sink_at(top.head, top.back, ahead)) continue;
+        const std::uint64_t d = dart(top.head, ahead);
+        if (state[d] == done) continue;
+        if (state[d] == on_stack) {
+          // The ring: the heads of the darts from d's place on the stack to the top, then d's.
+          std::vector<Index> ring;
+          std::size_t k = stack.size();
+          while (k-- > 0) {
+            const Frame& f = stack[k];
+            ring.push_back(f.head);
+            if (s.neighbour(f.head, f.back) == top.head && opposite(f.back) == ahead) break;
+          }
+          std::reverse(ring.begin(), ring.end());
+          std::size_t corners = 0;
+          for (std::size_t i = 0; i < ring.size(); ++i) {
+            const Cell a = s.cell(ring[(i + ring.size() - 1) % ring.size()]);
+            const Cell b = s.cell(ring[(i + 1) % ring.size()]);
+            corners += a.row != b.row && a.col != b.col;
+          }
+          std::string cells;
+          for (std::size_t i = 0; i < ring.size() && i < 12; ++i) {
+            cells += ' ';
+            cells += at(s, ring[i]);
+          }
+          if (ring.size() > 12) cells += " ...";
+          const std::size_t length = ring.size();
+          return UnbuildabilityCertificate{
+              CertificateKind::sinkless_ring, std::move(ring),
+              fmt::format(
+                  "the ring of {} locations through{} cannot be built: no location on it can "
+                  "receive from both of its ring neighbours (where the ring runs straight, "
+                  "Property 2 forbids it; at its {} corners the location has no other traversable "
+                  "neighbour to leave by; no exit lies on it), so every ring edge would point the "
+                  "same way round, a directed cycle (Property 1). A traversable way into or out "
+                  "of one of its corners (a bridge, a ramp, a location where a hole is) would "
+                  "break it",
+                  length, cells, corners)};
+        }
+        state[d] = on_stack;
+        stack.push_back({w, opposite(ahead), 0});
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<UnbuildabilityCertificate> find_unbuildability_certificate(const Structure& s) {
   if (auto c = check_exits(s)) return c;
   if (auto c = check_connected(s)) return c;
   if (auto c = check_biconnected(s)) return c;
+  if (auto c = check_sinkless_rings(s)) return c;
   return check_forced_opposing_inputs(s);
 }
 

@@ -187,7 +187,8 @@ class ExactCompiler final : public Compiler {
     if (!greedy_found) {
       const double certificate_seconds = 1.8e-6 * static_cast<double>(structure.location_count());
       if (options.time_limit_seconds <= 0 || clock.remaining_seconds() > 2 * certificate_seconds) {
-        for (const auto check : {check_connected, check_biconnected, check_forced_opposing_inputs})
+        for (const auto check : {check_connected, check_biconnected, check_sinkless_rings,
+                                 check_forced_opposing_inputs})
           if (const auto certificate = check(structure))
             return unbuildable(*certificate, "certificate");
       } else {

@@ -17,6 +17,7 @@ enum class CertificateKind {
   adjacent_exits,           // the edge between two exits would leave one of them
   cut_vertex,               // the traversable graph plus start-exits edge is not 2-connected
   forced_opposing_inputs,   // both opposite neighbours of a location must come before it
+  sinkless_ring,            // a closed ring of locations none of which can receive from both sides
 };
 const char* to_string(CertificateKind kind);
 
@@ -45,6 +46,15 @@ std::vector<Index> bipolar_cut_locations(const Structure& s);
 // opposite pair must come before v, v receives inputs from both: Property 2 fails.
 // Boost.Graph Lengauer-Tarjan dominator trees.
 std::optional<UnbuildabilityCertificate> check_forced_opposing_inputs(const Structure& s);
+
+// A closed walk of neighbouring locations (a ring, as around a keep in a moat) on which no
+// location can be a sink, that is, receive along both of its ring edges: not where the ring runs
+// straight through it (Property 2), not where the ring turns at a location without another
+// traversable neighbour to leave by (it needs a traversable outgoing edge), not at the start;
+// and no exit on it. Then every ring edge points the same way round and the ring is a directed
+// cycle (Property 1). Found as a cycle among the ring's darts in linear time
+// (docs/compilers.md, "Certificates of unbuildability").
+std::optional<UnbuildabilityCertificate> check_sinkless_rings(const Structure& s);
 
 // All of the above, cheapest first.
 std::optional<UnbuildabilityCertificate> find_unbuildability_certificate(const Structure& s);
