@@ -1,5 +1,7 @@
-// `termes generate FAMILY --size N [--seed S] [--max-height H]`: a structure on standard output.
+// `termes generate FAMILY --size N [--seed S] [--max-height H] [--exits K] [--start corner|border|random]`:
+// a structure on standard output.
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -20,6 +22,8 @@ struct GenerateCommand {
   Height max_height = 7;
   double holes = 0.05;
   std::uint32_t exits = 1;
+  std::string start = "corner";
+  std::optional<std::uint32_t> bridges;
   std::string output;
   std::string witness_output;
 };
@@ -27,13 +31,24 @@ struct GenerateCommand {
 
 ExitStatus run_generate(const GenerateCommand& command) {
   const Family family = *family_from_string(command.family);
-  const GeneratedStructure generated = generate(
-      family, {command.size, command.seed, command.max_height, command.holes, command.exits});
+  GeneratorOptions options;
+  options.size = command.size;
+  options.seed = command.seed;
+  options.max_height = command.max_height;
+  options.holes = command.holes;
+  options.exits = command.exits;
+  options.start = *start_placement_from_string(command.start);
+  options.bridges = command.bridges;
+  const GeneratedStructure generated = generate(family, options);
   std::string text = "# " + std::string(to_string(family)) + " size " +
                      std::to_string(command.size) + " seed " + std::to_string(command.seed);
-  if (family == Family::terrain)
+  if (family == Family::terrain || family == Family::castle)
     text += fmt::format(" max-height {} holes {} exits {}", command.max_height, command.holes,
                         command.exits);
+  else if (command.exits != 1)
+    text += fmt::format(" exits {}", command.exits);
+  if (options.start != StartPlacement::corner) text += " start " + command.start;
+  if (command.bridges) text += fmt::format(" bridges {}", *command.bridges);
   text += "\n";
   if (!generated.unbuildable_reason.empty())
     text += "# unbuildable: " + generated.unbuildable_reason + "\n";
@@ -43,7 +58,7 @@ ExitStatus run_generate(const GenerateCommand& command) {
     if (!generated.witness)
       throw std::invalid_argument(
           "--witness: the family " + command.family +
-          (family == Family::terrain
+          (family == Family::terrain || family == Family::castle
                ? " comes without a map (compile it to find one, if one exists)"
                : " is unbuildable and has no map"));
     write_output(command.witness_output, format_map_json(generated.structure, *generated.witness,
@@ -56,7 +71,8 @@ Command add_generate_command(CLI::App& parent) {
   auto options = std::make_shared<GenerateCommand>();
   CLI::App* app = parent.add_subcommand("generate",
                                         "Write a structure of one of the families of the paper's "
-                                        "Fig. 4, or terrain with holes and cliffs");
+                                        "Fig. 4, terrain with holes and cliffs, or a castle with "
+                                        "a moat");
   std::vector<std::string> names;
   for (const Family f : all_families) names.emplace_back(to_string(f));
   app->add_option("FAMILY", options->family, "family")->required()->check(CLI::IsMember(names));
@@ -73,8 +89,18 @@ Command add_generate_command(CLI::App& parent) {
                   "terrain: fraction of locations made holes or moved to make cliffs (0..0.5)")
       ->capture_default_str();
   app->add_option("--exits", options->exits,
-                  "terrain: number of exits on the outer boundary (the first opposite the start)")
+                  "number of exits, where exits can be: corners of the full squares (flat, "
+                  "random-buildable, random-unbuildable), the corners the rafts reach, the border "
+                  "(terrain, castle)")
       ->capture_default_str();
+  app->add_option("--start", options->start,
+                  "where the start goes: a corner (as in Fig. 4), a random border cell, or a "
+                  "random location (rafts: on the ground)")
+      ->check(CLI::IsMember({"corner", "border", "random"}))
+      ->capture_default_str();
+  app->add_option("--bridges", options->bridges,
+                  "castle: bridges across the moat (0..3; default: 1..3 drawn from the seed)")
+      ->check(front_end::whole_number(0, 3));
   app->add_option("--output", options->output, "write the structure here instead of stdout");
   app->add_option("--witness", options->witness_output,
                   "buildable families: also write the map that proves it (JSON) to this file");

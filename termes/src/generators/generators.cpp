@@ -5,9 +5,11 @@
 
 #include <fmt/format.h>
 
+#include "placement.hpp"
 #include "termes/compilers/exact/certificates.hpp"
 #include "termes/model/grid.hpp"
 #include "termes/model/random.hpp"
+#include "termes/model/validator.hpp"
 
 namespace termes {
 
@@ -23,8 +25,29 @@ const char* to_string(Family f) {
       return "rafts";
     case Family::terrain:
       return "terrain";
+    case Family::castle:
+      return "castle";
   }
   return "?";
+}
+
+const char* to_string(StartPlacement placement) {
+  switch (placement) {
+    case StartPlacement::corner:
+      return "corner";
+    case StartPlacement::border:
+      return "border";
+    case StartPlacement::random:
+      return "random";
+  }
+  return "?";
+}
+
+std::optional<StartPlacement> start_placement_from_string(std::string_view name) {
+  for (const StartPlacement p :
+       {StartPlacement::corner, StartPlacement::border, StartPlacement::random})
+    if (name == to_string(p)) return p;
+  return std::nullopt;
 }
 
 std::optional<Family> family_from_string(std::string_view name) {
@@ -45,8 +68,38 @@ std::uint32_t minimum_size(Family f) {
       return 5;
     case Family::terrain:
       return 4;
+    case Family::castle:
+      return 12;
   }
   return 2;
+}
+
+namespace {
+// Rafts on a t x t lattice (see rafts below): the number of lattice rows and columns for side n.
+std::int64_t raft_lattice(std::int64_t n) { return std::max<std::int64_t>(1, (n - 7) / 5 + 1); }
+// Whether the boustrophedon through the raft lattice starts at the top-left raft (it ends at the
+// bottom-right one), so that the ramp lies above the top-left raft.
+bool rafts_ramp_top_left(std::int64_t t) { return (t - 1) % 2 == 0; }
+}  // namespace
+
+std::uint32_t most_exits(Family f, std::uint32_t n, StartPlacement start) {
+  switch (f) {
+    case Family::flat:
+    case Family::random_buildable:
+    case Family::random_unbuildable:
+      // The corners; all four only if the start need not be one.
+      return n >= 3 && start != StartPlacement::corner ? 4 : 3;
+    case Family::rafts: {
+      // The bottom-right raft reaches its corner; so can the bottom-left one and, when the ramp
+      // is not above it, the top-right one.
+      const std::int64_t t = raft_lattice(n);
+      return t < 2 ? 1 : rafts_ramp_top_left(t) ? 3 : 2;
+    }
+    case Family::terrain:
+    case Family::castle:
+      return std::max<std::uint32_t>(1, n - 2);
+  }
+  return 1;
 }
 
 namespace {
@@ -204,8 +257,71 @@ Structure random_buildable_canonical(std::uint32_t n, Random& random, Height max
   return s;
 }
 
+// Fig. 4's placement: the start in a corner and one exit in the opposite one. The other
+// placements (several exits, a start anywhere) are drawn differently, from seeds of their own.
+bool fig4_roles(const GeneratorOptions& o) {
+  return o.start == StartPlacement::corner && o.exits == 1;
+}
+
+// The seed of a family's draw, with the placement mixed in unless it is Fig. 4's.
+std::uint64_t family_seed(const GeneratorOptions& o, std::uint64_t multiplier) {
+  std::uint64_t seed = o.seed * multiplier + o.size;
+  if (!fig4_roles(o))
+    seed ^= 0xBF58476D1CE4E5B9ull * (1 + 4 * o.exits + static_cast<std::uint64_t>(o.start));
+  return seed;
+}
+
+// A full square of height 1 with the start and exits of `o` (place_square_roles) and a valid
+// map of it (split_map).
+std::pair<Structure, Map> square_with_roles(const GeneratorOptions& o, Random& random) {
+  Structure s(o.size, o.size);
+  for (Index i = 0; i < s.cell_count(); ++i) s.set_height(i, 1);
+  generators::place_square_roles(s, o, random);
+  Map map = split_map(s);
+  return {std::move(s), std::move(map)};
+}
+
+// Links along a valid map of the flat square: each location but the start links to one of the
+// neighbours pointing into it, and each location but an exit that no link leaves yet to one it
+// points to. Heights that change by at most one along the links keep the map valid: every
+// location keeps a traversable way in and out, and direction alone decides the rest (fact 4 of
+// docs/compilers.md).
+Links links_along(const Structure& s, const Map& map, Random& random) {
+  Links links{std::vector<std::uint8_t>(s.cell_count(), 0),
+              std::vector<std::uint8_t>(s.cell_count(), 0)};
+  const auto link = [&](Index a, Index b) {
+    (s.cell(a).row == s.cell(b).row ? links.east : links.south)[std::min(a, b)] = 1;
+  };
+  std::vector<std::uint8_t> has_out(s.cell_count(), 0);
+  std::vector<Index> choices;
+  const auto pick = [&](Index v, bool incoming) {
+    choices.clear();
+    for (const Direction d : all_directions)
+      if (const Index u = s.neighbour(v, d);
+          u != no_index && map.points(incoming ? u : v, incoming ? v : u))
+        choices.push_back(u);
+    return choices[random.below(choices.size())];
+  };
+  for (Index v = 0; v < s.cell_count(); ++v)
+    if (!s.is_start(v)) {
+      const Index u = pick(v, true);
+      link(u, v);
+      has_out[u] = 1;
+    }
+  for (Index v = 0; v < s.cell_count(); ++v)
+    if (!s.is_exit(v) && !has_out[v]) link(v, pick(v, false));
+  return links;
+}
+
 GeneratedStructure random_buildable(const GeneratorOptions& o) {
-  Random random(o.seed * 0x9E3779B97F4A7C15ull + o.size);
+  Random random(family_seed(o, 0x9E3779B97F4A7C15ull));
+  if (!fig4_roles(o)) {
+    auto [s, map] = square_with_roles(o, random);
+    const Links links = links_along(s, map, random);
+    const auto heights = random_terrain(s, links, random, o.max_height);
+    for (Index i = 0; i < s.cell_count(); ++i) s.set_height(i, heights[i]);
+    return {std::move(s), std::move(map), {}};
+  }
   const Structure canonical = random_buildable_canonical(o.size, random, o.max_height);
   const SquareSymmetry symmetry(o.size, static_cast<unsigned>(random.below(8)));
   return {symmetry.apply(canonical), symmetry.apply(canonical, east_south_map(canonical)), {}};
@@ -216,15 +332,15 @@ GeneratedStructure random_buildable(const GeneratorOptions& o) {
 // R holds neither the start nor an exit.
 void dig_pocket(Structure& s, Random& random, Height max_h) {
   const std::uint32_t n = s.rows();
-  const Index start = s.start(), exit = s.exits().front();
+  const Index start = s.start();
+  const auto role = [&](Index v) { return v == start || s.is_exit(v); };
   // q: an inner location whose height leaves room for a moat two levels away. If there is none
   // (e.g. every inner height is 2 with max_h = 3), lower a random inner location to 1.
   std::vector<Index> candidates;
   for (std::uint32_t r = 1; r + 1 < n; ++r)
     for (std::uint32_t c = 1; c + 1 < n; ++c) {
       const Index i = s.index(r, c);
-      if (i != start && i != exit && (s.height(i) + 2 <= max_h || s.height(i) >= 3))
-        candidates.push_back(i);
+      if (!role(i) && (s.height(i) + 2 <= max_h || s.height(i) >= 3)) candidates.push_back(i);
     }
   Index q = no_index;
   if (candidates.empty()) {
@@ -235,7 +351,7 @@ void dig_pocket(Structure& s, Random& random, Height max_h) {
     q = candidates[random.below(candidates.size())];
   }
   const Height level = s.height(q);
-  const auto allowed = [&](Index v) { return v != no_index && v != q && v != start && v != exit; };
+  const auto allowed = [&](Index v) { return v != no_index && v != q && !role(v); };
   Index seed = no_index;
   while (seed == no_index) {
     const Index v = s.neighbour(q, all_directions[random.below(4)]);
@@ -271,9 +387,18 @@ void dig_pocket(Structure& s, Random& random, Height max_h) {
 // other locations are retried a few times so that the structure stays connected and the proof
 // is the cut vertex; failing that, disconnection is the proof.
 GeneratedStructure random_unbuildable(const GeneratorOptions& o) {
-  Random random(o.seed * 0xD1B54A32D192ED03ull + o.size);
-  const Structure terrain = random_buildable_canonical(o.size, random, o.max_height);
-  const SquareSymmetry symmetry(o.size, static_cast<unsigned>(random.below(8)));
+  Random random(family_seed(o, 0xD1B54A32D192ED03ull));
+  Structure terrain;
+  if (fig4_roles(o)) {
+    terrain = random_buildable_canonical(o.size, random, o.max_height);
+  } else {
+    auto [s, map] = square_with_roles(o, random);
+    const auto heights = random_terrain(s, links_along(s, map, random), random, o.max_height);
+    for (Index i = 0; i < s.cell_count(); ++i) s.set_height(i, heights[i]);
+    terrain = std::move(s);
+  }
+  // The other placements are drawn where they lie: no symmetry.
+  const SquareSymmetry symmetry(o.size, fig4_roles(o) ? static_cast<unsigned>(random.below(8)) : 0);
   constexpr int attempts = 32;
   for (int attempt = 1;; ++attempt) {
     Structure s = terrain;
@@ -310,11 +435,17 @@ void raise_enclosed_ground(Structure& s) {
 // location is placed before the ramp, among them the ramp's west and east neighbours, and the
 // ramp would get inputs from both sides (Property 2). Yet the structure is connected and the
 // traversable graph plus a start-exit edge is 2-connected, so the cheap checks pass.
+//
+// With more exits the bottom-left raft (and, for three, the top-right one, unless the ramp is
+// above it) grows into its corner too, whose cell is an exit: every exit lies on the rafts, so
+// the argument stands. The start may be any ground location (--start border, random): every
+// ground location still comes before the ramp.
 GeneratedStructure rafts(const GeneratorOptions& o) {
   constexpr std::int64_t side = 3, gap = 2, pitch = side + gap, margin = 2;
   const std::int64_t n = o.size;
-  const std::int64_t t = std::max<std::int64_t>(1, (n - 2 * margin - side) / pitch + 1);
+  const std::int64_t t = raft_lattice(n);
   Structure s = square(o.size, 1);
+  const bool grow_bottom_left = o.exits >= 2, grow_top_right = o.exits >= 3;
   const auto corner_of = [&](std::int64_t a, std::int64_t b) {
     return std::pair{margin + a * pitch, margin + b * pitch};
   };
@@ -323,10 +454,14 @@ GeneratedStructure rafts(const GeneratorOptions& o) {
   };
   for (std::int64_t a = 0; a < t; ++a)
     for (std::int64_t b = 0; b < t; ++b) {
-      const auto [top, left] = corner_of(a, b);
+      auto [top, left] = corner_of(a, b);
       const bool last = a == t - 1 && b == t - 1;
-      const std::int64_t bottom = last ? n - 1 : top + side - 1;
-      const std::int64_t right = last ? n - 1 : left + side - 1;
+      const bool bottom_left = grow_bottom_left && a == t - 1 && b == 0;
+      const bool top_right = grow_top_right && a == 0 && b == t - 1;
+      const std::int64_t bottom = last || bottom_left ? n - 1 : top + side - 1;
+      const std::int64_t right = last || top_right ? n - 1 : left + side - 1;
+      if (bottom_left) left = 0;
+      if (top_right) top = 0;
       for (std::int64_t r = top; r <= bottom; ++r)
         for (std::int64_t c = left; c <= right; ++c) raise(r, c, 3);
     }
@@ -345,6 +480,19 @@ GeneratedStructure rafts(const GeneratorOptions& o) {
   const auto [first_top, first_left] = corner_of(0, eastwards(0) ? 0 : t - 1);
   raise(first_top - 1, first_left + side / 2, 2);
   raise_enclosed_ground(s);
+  if (grow_bottom_left) s.add_exit(s.index(o.size - 1, 0));
+  if (grow_top_right) s.add_exit(s.index(0, o.size - 1));
+  if (o.start != StartPlacement::corner) {
+    // A ground location (height 1: all ground is joined to the corner's after raising).
+    Random random(family_seed(o, 0x8CB92BA72F3D8DD7ull));
+    std::vector<Index> ground;
+    for (Index v = 0; v < s.cell_count(); ++v) {
+      const Cell c = s.cell(v);
+      const bool border = c.row == 0 || c.col == 0 || c.row + 1 == o.size || c.col + 1 == o.size;
+      if (s.height(v) == 1 && (border || o.start == StartPlacement::random)) ground.push_back(v);
+    }
+    s.set_start(ground[random.below(ground.size())]);
+  }
   const auto certificate = find_unbuildability_certificate(s);
   if (!certificate) throw std::logic_error("rafts: construction produced no certificate");
   return {std::move(s), std::nullopt, certificate->reason};
@@ -354,9 +502,25 @@ GeneratedStructure rafts(const GeneratorOptions& o) {
 
 GeneratedStructure generate(Family family, const GeneratorOptions& options) {
   if (family == Family::terrain) return generate_terrain(options);
+  if (family == Family::castle) return generate_castle(options);
   require_size(family, options);
+  const std::uint32_t most = most_exits(family, options.size, options.start);
+  if (options.exits < 1 || options.exits > most)
+    throw std::invalid_argument(fmt::format(
+        "the family {} has at most {} exit{} for --size {}{} (got --exits {}): an exit never lies "
+        "between two locations, so on its full square only corners can be exits{}",
+        to_string(family), most, most == 1 ? "" : "s", options.size,
+        family == Family::rafts ? "" : fmt::format(" and --start {}", to_string(options.start)),
+        options.exits,
+        family == Family::rafts ? ", and only the corners the rafts reach keep it unbuildable"
+                                : ""));
   switch (family) {
     case Family::flat: {
+      if (!fig4_roles(options)) {
+        Random random(family_seed(options, 0x94D049BB133111EBull));
+        auto [s, map] = square_with_roles(options, random);
+        return {std::move(s), std::move(map), {}};
+      }
       Structure s = square(options.size, 1);
       Map map = east_south_map(s);
       return {std::move(s), std::move(map), {}};
@@ -368,6 +532,7 @@ GeneratedStructure generate(Family family, const GeneratorOptions& options) {
     case Family::rafts:
       return rafts(options);
     case Family::terrain:
+    case Family::castle:
       break;  // above
   }
   throw std::invalid_argument("unknown family");

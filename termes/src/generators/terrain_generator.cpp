@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "placement.hpp"
 #include "termes/compilers/exact/certificates.hpp"
 #include "termes/generators/generators.hpp"
 #include "termes/model/grid.hpp"
@@ -17,22 +18,15 @@ namespace termes {
 
 namespace {
 
-// The border cells clockwise from the top-left corner: position p of 4(n-1).
-Cell border_cell(std::uint32_t n, std::uint32_t p) {
-  const std::uint32_t side = n - 1;
-  if (p < side) return {0, p};
-  if (p < 2 * side) return {p - side, side};
-  if (p < 3 * side) return {side, side - (p - 2 * side)};
-  return {side - (p - 3 * side), 0};
-}
-
 class TerrainBuilder {
  public:
   TerrainBuilder(const GeneratorOptions& options)
       : n_(options.size),
         max_height_(options.max_height),
         random_(options.seed * 0xA0761D6478BD642Full + options.size * 0x2545F4914F6CDD1Dull +
-                static_cast<std::uint64_t>(options.holes * 1e6) + options.exits),
+                static_cast<std::uint64_t>(options.holes * 1e6) + options.exits +
+                // The placements other than the corner draw their own structures.
+                0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(options.start)),
         s_(n_, n_),
         protected_(s_.cell_count(), 0) {}
 
@@ -40,7 +34,7 @@ class TerrainBuilder {
     for (Index i = 0; i < s_.cell_count(); ++i) s_.set_height(i, 1);
     raise_towers();
     sprinkle_bricks();
-    place_start_and_exits(options.exits);
+    generators::place_border_roles(s_, options, random_, protected_);
     smooth_ = std::vector<Height>(s_.heights().begin(), s_.heights().end());
     carve_holes_and_cliffs(options.holes);
     repair();
@@ -86,36 +80,6 @@ class TerrainBuilder {
         if (const Index j = s_.neighbour(i, d); j != no_index && s_.height(j) + 1 < h)
           legal = false;
       if (legal) s_.set_height(i, h);
-    }
-  }
-
-  void protect_with_neighbours(Index i) {
-    protected_[i] = 1;
-    for (const Direction d : all_directions)
-      if (const Index j = s_.neighbour(i, d); j != no_index) protected_[j] = 1;
-  }
-
-  // Start (0,0), first exit (n-1,n-1), further exits spread along the border on both sides of
-  // the first at equal spacing. An exit in the middle of a border side would lie between its two
-  // neighbours along the border (Property 2), so the next border cell clockwise becomes a hole.
-  void place_start_and_exits(std::uint32_t exits) {
-    const std::uint32_t perimeter = 4 * (n_ - 1), opposite = 2 * (n_ - 1);
-    s_.set_start(s_.index(0, 0));
-    protect_with_neighbours(s_.start());
-    const std::uint32_t step = perimeter / (exits + 1);
-    for (std::uint32_t k = 0; k < exits; ++k) {
-      // 0, +step, -step, +2 step, -2 step, ... around the opposite corner.
-      const std::int64_t offset = static_cast<std::int64_t>((k + 1) / 2) * step * (k % 2 ? 1 : -1);
-      const auto p = static_cast<std::uint32_t>(
-          (static_cast<std::int64_t>(opposite) + offset + perimeter) % perimeter);
-      const Index exit = s_.index(border_cell(n_, p));
-      if (p % (n_ - 1) != 0) {
-        const Index hole = s_.index(border_cell(n_, (p + 1) % perimeter));
-        s_.set_height(hole, 0);
-        protected_[hole] = 1;
-      }
-      s_.add_exit(exit);
-      protect_with_neighbours(exit);
     }
   }
 
@@ -330,11 +294,11 @@ GeneratedStructure generate_terrain(const GeneratorOptions& options) {
   if (!(options.holes >= 0 && options.holes <= 0.5))
     throw std::invalid_argument(
         fmt::format("--holes must be between 0 and 0.5 (got {})", options.holes));
-  const std::uint32_t most_exits = std::max<std::uint32_t>(1, options.size - 2);
-  if (options.exits < 1 || options.exits > most_exits)
+  const std::uint32_t most = most_exits(Family::terrain, options.size, options.start);
+  if (options.exits < 1 || options.exits > most)
     throw std::invalid_argument(
-        fmt::format("--exits must be between 1 and {} for --size {} (got {})", most_exits,
-                    options.size, options.exits));
+        fmt::format("--exits must be between 1 and {} for --size {} (got {})", most, options.size,
+                    options.exits));
   return {TerrainBuilder(options).build(options), std::nullopt, {}};
 }
 
