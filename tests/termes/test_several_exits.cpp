@@ -20,7 +20,7 @@ using namespace termes;
 
 namespace {
 
-const Compiler& sat() { return *builtin_compilers().find("sat"); }
+const Compiler& face_encoding_compiler() { return *builtin_compilers().find("sat"); }
 
 // Every valid map of `s`, found by trying every orientation of its location graph that gives the
 // start only outgoing and the exits only incoming edges (the other orientations violate
@@ -132,7 +132,7 @@ TEST_CASE("fact 9: every valid map with 2-4 exits on the outer face is a model o
       options.parameters.emplace("explain-seconds", "0");
       options.parameters.emplace(name, value);
       if (std::string_view(name) == "implied") options.parameters.emplace("rectangles", "off");
-      const CompileResult r = run_compiler(sat(), s, options);
+      const CompileResult r = run_compiler(face_encoding_compiler(), s, options);
       CHECK(r.status == (valid.empty() ? CompileStatus::unbuildable : CompileStatus::map));
     }
     ++structures;
@@ -163,7 +163,7 @@ TEST_CASE("fact 9 bounds inner faces by one rising angle only when every exit is
   const std::vector<Map> valid = every_valid_map(inside).value();
   CompileOptions options;
   options.parameters.emplace("explain-seconds", "0");
-  CHECK(run_compiler(sat(), inside, options).status ==
+  CHECK(run_compiler(face_encoding_compiler(), inside, options).status ==
         (valid.empty() ? CompileStatus::unbuildable : CompileStatus::map));
   for (const Map& map : valid) CHECK(is_model(inside, {}, map));
 
