@@ -107,7 +107,7 @@ std::vector<Family> select_families(const std::vector<std::string>& names) {
     if (!family)
       throw std::invalid_argument(fmt::format(
           "--family: unknown family '{}' (expected flat, random-buildable, random-unbuildable, "
-          "rafts, terrain or all)",
+          "rafts, terrain, castle or all)",
           name));
     families.push_back(*family);
   }
@@ -249,6 +249,8 @@ ExitStatus run_bench(const BenchOptions& options, const std::vector<scaling::Ser
         request.warm_up = settings.warm_up;
         request.holes = settings.holes;
         request.exits = settings.exits;
+        request.start = settings.start;
+        request.bridges = settings.bridges;
         request.parameters = settings.parameters;
         request.explanation_seconds = settings.explanation_seconds;
         progress.start_run(++run_number, request, settings.runs);
@@ -282,7 +284,8 @@ void add_options(CLI::App& app, BenchOptions& options) {
                  "compiler name(s), comma-separated or repeated; 'all': every registered one")
       ->delimiter(',');
   app.add_option("--family", options.families,
-                 "flat, random-buildable, random-unbuildable, rafts, terrain or all (default flat)")
+                 "flat, random-buildable, random-unbuildable, rafts, terrain, castle or all "
+                 "(default flat)")
       ->delimiter(',');
   app.add_option("--sizes", options.sizes,
                  "grid sides n (n x n cells): a list '3,10,32' or FROM:TO of the default ladder; "
@@ -306,9 +309,20 @@ void add_options(CLI::App& app, BenchOptions& options) {
                  "terrain: fraction of locations made holes or moved to make cliffs (0..0.5)")
       ->check(CLI::Range(0.0, 0.5))
       ->capture_default_str();
-  app.add_option("--exits", options.settings.exits, "terrain: exits on the outer boundary")
+  app.add_option("--exits", options.settings.exits,
+                 "exits, where exits can be (as termes generate --exits)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--start",
+         [&options](const std::string& name) {
+           options.settings.start = *start_placement_from_string(name);
+         },
+         "where the start goes: corner (default), border or random (as termes generate --start)")
+      ->check(CLI::IsMember({"corner", "border", "random"}));
+  app.add_option("--bridges", options.settings.bridges,
+                 "castle: bridges across the moat (0..3; default: drawn from the seed)")
+      ->check(CLI::Range(0, 3));
   app.add_option("--set", options.parameters,
                  "NAME=VALUE: a parameter of the compiler(s), as for termes compile --set; may be "
                  "repeated");

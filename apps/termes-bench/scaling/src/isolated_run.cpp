@@ -136,6 +136,8 @@ GeneratorOptions generator_options(const RunRequest& request) {
   generator.max_height = request.max_height;
   generator.holes = request.holes;
   generator.exits = request.exits;
+  generator.start = request.start;
+  generator.bridges = request.bridges;
   return generator;
 }
 
@@ -196,6 +198,9 @@ std::optional<Structure> receive_structure(int structure_fd) {
       // Compiling the family's smallest structure first pays them outside the measurement.
       GeneratorOptions smallest = generator_options(request);
       smallest.size = minimum_size(request.family);
+      // As many exits as the smallest grid has room for.
+      smallest.exits =
+          std::min(smallest.exits, most_exits(request.family, smallest.size, smallest.start));
       run_compiler(*request.compiler, generate(request.family, smallest).structure, options);
     }
     restart_peak_rss();

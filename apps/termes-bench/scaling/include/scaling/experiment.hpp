@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,7 +32,9 @@ struct BenchSettings {
   std::uint64_t memory_limit_mb = 0;  // address-space limit of each run; 0: none
   bool warm_up = true;                // see RunRequest::warm_up
   double holes = 0.05;                // terrain: density of holes and cliffs
-  std::uint32_t exits = 1;            // terrain: exits on the outer boundary
+  std::uint32_t exits = 1;            // exits, where exits can be (GeneratorOptions::exits)
+  StartPlacement start = StartPlacement::corner;  // GeneratorOptions::start
+  std::optional<std::uint32_t> bridges;           // castle: GeneratorOptions::bridges
   // Compiler parameters (CompileOptions::parameters) and the explanation budget of every run.
   std::map<std::string, std::string, std::less<>> parameters;
   double explanation_seconds = 0;

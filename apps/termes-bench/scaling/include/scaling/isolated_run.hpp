@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -33,7 +34,9 @@ struct RunRequest {
   // time limit, outside `seconds`), so that a fresh process's one-time costs are not measured.
   bool warm_up = true;
   double holes = 0.05;                                         // terrain only
-  std::uint32_t exits = 1;                                     // terrain only
+  std::uint32_t exits = 1;                                     // GeneratorOptions::exits
+  StartPlacement start = StartPlacement::corner;               // GeneratorOptions::start
+  std::optional<std::uint32_t> bridges;                        // castle only
   std::map<std::string, std::string, std::less<>> parameters;  // CompileOptions::parameters
   // The option "explain-seconds" of the compilers that declare it: 0 by default, so that a run
   // measures the decision.
