@@ -165,9 +165,14 @@ ExitStatus run_compile(const CompileCommand& command) {
     write_output(command.output, render_svg(structure, render));
   }
   if (!command.quiet) {
+    // The decision and its explanation apart: a verdict of milliseconds may take a second to
+    // explain.
+    const CompileStatistics& stats = result.statistics;
     std::string summary = fmt::format(
         "{}: {} ({} locations) in {:.3f} s, {} nodes", compiler.name(), to_string(result.status),
-        structure.location_count(), result.statistics.seconds, result.statistics.nodes);
+        structure.location_count(), stats.seconds - stats.explanation_seconds, stats.nodes);
+    if (stats.explanation_seconds > 0)
+      summary += fmt::format("; explained in {:.3f} s", stats.explanation_seconds);
     // run_compiler has validated the map: an invalid one would have been an internal error.
     if (result.map) summary += "; validation: " + ValidationReport{}.summary();
     std::cerr << summary << '\n';
@@ -177,9 +182,10 @@ ExitStatus run_compile(const CompileCommand& command) {
       std::cerr << describe(assess_construction(structure, *result.map), structure) << '\n';
   }
   if (command.statistics) {
-    std::cerr << fmt::format("seconds: {}\nvalidation_seconds: {}\npeak_rss_kb: {}\n",
-                             result.statistics.seconds, result.statistics.validation_seconds,
-                             result.statistics.peak_rss_kb);
+    std::cerr << fmt::format(
+        "seconds: {}\nexplanation_seconds: {}\nvalidation_seconds: {}\npeak_rss_kb: {}\n",
+        result.statistics.seconds, result.statistics.explanation_seconds,
+        result.statistics.validation_seconds, result.statistics.peak_rss_kb);
     for (const auto& [key, value] : result.statistics.extra)
       std::cerr << key << ": " << value << '\n';
   }

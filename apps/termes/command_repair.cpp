@@ -1,8 +1,8 @@
 // `termes repair STRUCTURE [--max-changes K] [--changes raise|lower|any] [--max-step N]
-//                 [--allow-remove] [--keep LOCATIONS] [--time-limit S] [--output REPAIRED.txt]
-//                 [--map MAP.json]`:
-// exit 0 repaired (or buildable as it is), 10 no repair within K changes, 11 undecided, 2 bad
-// input.
+//                 [--allow-remove] [--allow-add] [--keep LOCATIONS] [--time-limit S]
+//                 [--output REPAIRED.txt] [--map MAP.json]`:
+// exit 0 repaired (or buildable as it is), 10 no repair within K changes, 11 undecided (a
+// repair found by the time limit is written, not proved the fewest), 2 bad input.
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -33,6 +33,7 @@ struct RepairCommand {
   unsigned max_step = 2;
   std::vector<std::string> keep;
   bool allow_remove = false;
+  bool allow_add = false;
   double time_limit = 0;
   std::string output;
   std::string map_path;
@@ -120,6 +121,7 @@ ExitStatus run_repair(const RepairCommand& command) {
   repair.direction = direction_from_name(command.changes);
   repair.max_step = command.max_step;
   repair.allow_remove = command.allow_remove;
+  repair.allow_add = command.allow_add;
   for (const std::string& text : command.keep)
     for (const Index v : parse_kept_locations(text, structure)) repair.keep.push_back(v);
   if (command.time_limit > 0)
@@ -147,14 +149,22 @@ ExitStatus run_repair(const RepairCommand& command) {
     if (result.status == RepairStatus::repaired)
       summary = result.changes.empty()
                     ? "repair: buildable as it is, nothing changed"
-                    : fmt::format("repair: {} change{} (proved the fewest)", result.changes.size(),
-                                  result.changes.size() == 1 ? "" : "s");
+                    : fmt::format("repair: {} change{} ({})", result.changes.size(),
+                                  result.changes.size() == 1 ? "" : "s",
+                                  result.proved_fewest
+                                      ? "proved the fewest"
+                                      : fmt::format("not proved the fewest: at least {} needed",
+                                                    result.lower_bound));
     else if (result.status == RepairStatus::none_within_limit)
       summary = "repair: no repair within the limit";
     else
       summary = "repair: undecided";
-    std::cerr << fmt::format("{} ({} locations) in {:.3f} s\n", summary, structure.location_count(),
-                             result.statistics.seconds);
+    // The search and the independent check by exact apart.
+    const double check_seconds = result.statistics.extra_value("check_seconds");
+    std::cerr << fmt::format(
+        "{} ({} locations) in {:.3f} s{}\n", summary, structure.location_count(),
+        result.statistics.seconds - check_seconds,
+        check_seconds > 0 ? fmt::format("; checked in {:.3f} s", check_seconds) : "");
     for (const HeightChange& change : result.changes)
       std::cerr << describe(structure, change) << '\n';
     if (!result.reason.empty()) std::cerr << result.reason << '\n';
@@ -164,7 +174,9 @@ ExitStatus run_repair(const RepairCommand& command) {
       std::cerr << key << ": " << value << '\n';
   switch (result.status) {
     case RepairStatus::repaired:
-      return ExitStatus::ok;
+      // A repair written at the time limit, not proved the fewest, is undecided.
+      return result.proved_fewest || result.changes.empty() ? ExitStatus::ok
+                                                            : ExitStatus::undecided;
     case RepairStatus::none_within_limit:
       return ExitStatus::unbuildable;
     case RepairStatus::undecided:
@@ -181,11 +193,13 @@ Command add_repair_command(CLI::App& parent) {
       "Writes the repaired structure (standard output unless --output) and lists the changes "
       "on standard error as '(r,c): 3 -> 2'. The start and the exits are never changed. A "
       "changed location takes a candidate height: within --max-step bricks of its target, or "
-      "within one brick of a neighbour's target. Every repaired structure is checked by the "
-      "exact compiler and the validator.\n"
+      "within one brick of a neighbour's target; with --allow-remove a location may go, with "
+      "--allow-add a hole beside a location may become one. Every repaired structure is "
+      "checked by the exact compiler and the validator.\n"
       "Exit status: 0 repaired (no changes if the structure is buildable as it is); 10 proved "
       "that no repair with at most --max-changes changes exists (or none at all among the "
-      "candidate heights); 11 undecided (the time limit was reached); 2 bad input.");
+      "candidate heights); 11 undecided: the time limit was reached, and the best repair found "
+      "by then is written, with the proved lower bound, or none; 2 bad input.");
   app->add_option("STRUCTURE", options->structure_path, "structure file ('-' for standard input)")
       ->required();
   CLI::Option* max_changes =
@@ -205,6 +219,9 @@ Command add_repair_command(CLI::App& parent) {
       ->capture_default_str();
   app->add_flag("--allow-remove", options->allow_remove,
                 "a change may also remove a location (height 0); the start and the exits stay");
+  app->add_flag("--allow-add", options->allow_add,
+                "a change may also make a hole beside a location a location, as high as a "
+                "neighbour or one brick off (bridges a moat, joins an island)");
   app->add_option("--keep", options->keep,
                   "locations never to change, as ROW,COL or (ROW,COL), several separated by "
                   "blanks or ';'; may be repeated");

@@ -335,8 +335,10 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
   const Compiler& compiler = find_compiler(compiler_name);
   if (time_limit < 0 || !std::isfinite(time_limit))
     throw std::invalid_argument("time_limit must be a non-negative number of seconds");
-  if (explanation_seconds < 0 || !std::isfinite(explanation_seconds))
-    throw std::invalid_argument("explanation_seconds must be a non-negative number of seconds");
+  // A negative value stands for None: "auto", time in proportion to the decision.
+  if (std::isnan(explanation_seconds) || std::isinf(explanation_seconds))
+    throw std::invalid_argument(
+        "explanation_seconds must be a non-negative number of seconds, or None (auto)");
   std::atomic<bool> cancel{false};
   CompileOptions options;
   options.time_limit_seconds = time_limit;
@@ -351,7 +353,9 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
     options.parameters.emplace("variable-ordering", variable_ordering);
   if (!value_ordering.empty()) options.parameters.emplace("value-ordering", value_ordering);
   if (find_option(compiler, "explain-seconds"))
-    options.parameters.emplace("explain-seconds", fmt::format("{}", explanation_seconds));
+    options.parameters.emplace("explain-seconds", explanation_seconds < 0
+                                                      ? std::string("auto")
+                                                      : fmt::format("{}", explanation_seconds));
   options.cancel = &cancel;
   // The structure is copied: the Python object may be changed or freed by another thread while
   // the GIL is released.
@@ -376,6 +380,7 @@ PyResult compile_structure(const Structure& structure, const std::string& compil
 py::dict statistics_dict(const CompileStatistics& s) {
   py::dict d;
   d["seconds"] = s.seconds;
+  d["explanation_seconds"] = s.explanation_seconds;
   d["validation_seconds"] = s.validation_seconds;
   d["nodes"] = s.nodes;
   d["failures"] = s.failures;
@@ -390,13 +395,14 @@ struct PyRepair {
   std::optional<PyMap> map;
   std::vector<py::tuple> changes;  // ((r, c), from, to)
   std::size_t lower_bound = 0;
+  bool proved_fewest = false;
   std::string reason;
   CompileStatistics statistics;
 };
 
 PyRepair repair(const Structure& structure, std::optional<std::size_t> max_changes,
                 const std::string& changes, unsigned max_step, const std::vector<CellTuple>& keep,
-                bool allow_remove, double time_limit) {
+                bool allow_remove, bool allow_add, double time_limit) {
   require_well_formed(structure);
   if (time_limit < 0 || !std::isfinite(time_limit))
     throw std::invalid_argument("time_limit must be a non-negative number of seconds");
@@ -411,6 +417,7 @@ PyRepair repair(const Structure& structure, std::optional<std::size_t> max_chang
     throw std::invalid_argument("changes must be 'raise', 'lower' or 'any', not '" + changes + "'");
   options.max_step = max_step;
   options.allow_remove = allow_remove;
+  options.allow_add = allow_add;
   for (const CellTuple& cell : keep) options.keep.push_back(index_of(structure, cell, "kept cell"));
   std::atomic<bool> cancel{false};
   options.limits.time_limit_seconds = time_limit;
@@ -427,6 +434,7 @@ PyRepair repair(const Structure& structure, std::optional<std::size_t> max_chang
     out.structure = std::move(result.structure);
   }
   out.lower_bound = result.lower_bound;
+  out.proved_fewest = result.proved_fewest;
   out.reason = std::move(result.reason);
   out.statistics = std::move(result.statistics);
   return out;
@@ -753,6 +761,9 @@ PYBIND11_MODULE(_termes, m) {
                     "((r, c), old height, new height) per changed location, in index order")
       .def_readonly("lower_bound", &PyRepair::lower_bound,
                     "No repair with fewer changes exists (proved).")
+      .def_readonly("proved_fewest", &PyRepair::proved_fewest,
+                    "'repaired': whether no repair with fewer changes exists; False when "
+                    "time_limit ended the search with this repair in hand")
       .def_readonly("reason", &PyRepair::reason)
       .def_property_readonly("stats",
                              [](const PyRepair& r) { return statistics_dict(r.statistics); })
@@ -762,10 +773,12 @@ PYBIND11_MODULE(_termes, m) {
   m.def("repair", &repair, py::arg("structure"), py::arg("max_changes") = py::none(),
         py::arg("changes") = "any", py::arg("max_step") = RepairOptions{}.max_step,
         py::arg("keep") = std::vector<CellTuple>{}, py::arg("allow_remove") = false,
-        py::arg("time_limit") = 0.0,
+        py::arg("allow_add") = false, py::arg("time_limit") = 0.0,
         "The buildable structure with the fewest changed locations (docs/guide.md, 'termes "
-        "repair'); with allow_remove a change may also remove a location (new height 0). Every "
-        "repaired structure is checked by exact and the validator.");
+        "repair'); with allow_remove a change may also remove a location (new height 0), with "
+        "allow_add make a hole beside a location a location. At time_limit the best repair "
+        "found so far is returned with proved_fewest False. Every repaired structure is "
+        "checked by exact and the validator.");
 
   py::class_<PyValidation>(m, "Validation", "The validator's report; unpacks as (valid, lines).")
       .def_readonly("valid", &PyValidation::valid)

@@ -47,17 +47,23 @@ def _parameter_text(name, value):
 
 
 def compile(structure, compiler=default_compiler, time_limit=None, node_limit=None, *,
-            seed=1, variable_ordering="", value_ordering="", explanation_seconds=10.0,
+            seed=1, variable_ordering="", value_ordering="", explanation_seconds=None,
             memory_limit_mb=0, **parameters):
     """Runs a registered compiler (see compilers()) on a structure and returns a Result.
 
-    time_limit is in seconds and node_limit in search nodes (None: no limit). Further keyword
+    time_limit is in seconds and node_limit in search nodes (None: no limit).
+    explanation_seconds bounds the shrinking of an "unbuildable" proof to a set of conflicting
+    locations (sat, exact); None: 1 s or twice the decision's time, whichever is longer. The
+    result's stats give "seconds" in all and "explanation_seconds" of them. Further keyword
     arguments are the compiler's own parameters, e.g. ``phases="none"`` for sat; names with
     underscores may be given for names with hyphens. The GIL is released while the compiler
     runs, and Ctrl-C stops it (KeyboardInterrupt).
     """
     if not isinstance(structure, Structure):
         raise TypeError(f"compile() needs a termes.Structure, not {type(structure).__name__}")
+    if explanation_seconds is not None and not explanation_seconds >= 0:
+        raise ValueError("explanation_seconds must be a non-negative number of seconds, or None "
+                         "(auto)")
     known = {}
     for entry in compilers():
         if entry["name"] == compiler:
@@ -71,7 +77,8 @@ def compile(structure, compiler=default_compiler, time_limit=None, node_limit=No
         structure, compiler,
         0.0 if time_limit is None else float(time_limit),
         0 if node_limit is None else int(node_limit),
-        int(seed), texts, variable_ordering, value_ordering, float(explanation_seconds),
+        int(seed), texts, variable_ordering, value_ordering,
+        -1.0 if explanation_seconds is None else float(explanation_seconds),
         int(memory_limit_mb))
 
 

@@ -34,7 +34,8 @@ void check_repaired(const Structure& original, const RepairResult& result,
   CHECK(validate_map(repaired, *result.map).valid());
   CHECK(run_compiler(exact(), repaired).status == CompileStatus::map);
   CHECK(height_changes(original, repaired) == result.changes);
-  CHECK(result.lower_bound == result.changes.size());
+  if (result.proved_fewest) CHECK(result.lower_bound == result.changes.size());
+  CHECK(result.lower_bound <= result.changes.size());
   CHECK(repaired.start() == original.start());
   CHECK(repaired.exits() == original.exits());
   std::vector<std::uint8_t> keep(original.cell_count(), 0);
@@ -47,6 +48,7 @@ void check_repaired(const Structure& original, const RepairResult& result,
       CHECK(options.allow_remove);
       continue;
     }
+    if (change.from == 0) CHECK(options.allow_add);  // an addition
     if (options.direction == HeightChangeDirection::raise) CHECK(change.to > change.from);
     if (options.direction == HeightChangeDirection::lower) CHECK(change.to < change.from);
   }
@@ -59,12 +61,11 @@ bool some_repair_within(const Structure& s, std::size_t k, const RepairOptions& 
   for (const Index v : options.keep) keep[v] = 1;
   std::vector<Index> changeable;
   std::vector<std::vector<Height>> alternatives(s.cell_count());
-  for (Index v = 0; v < s.cell_count(); ++v)
-    if (s.is_location(v)) {
-      auto c = candidate_heights(s, v, options, keep);
-      alternatives[v].assign(c.begin() + 1, c.end());
-      if (!alternatives[v].empty()) changeable.push_back(v);
-    }
+  for (Index v = 0; v < s.cell_count(); ++v) {  // holes too: allow_add gives them candidates
+    auto c = candidate_heights(s, v, options, keep);
+    alternatives[v].assign(c.begin() + 1, c.end());
+    if (!alternatives[v].empty()) changeable.push_back(v);
+  }
   Structure trial = s;
   const std::function<bool(std::size_t, std::size_t)> search = [&](std::size_t from,
                                                                    std::size_t left) {
@@ -341,13 +342,19 @@ TEST_CASE("repair: the start beside a hole (cycle cuts) and several exits", "[re
     const Structure s = parse_structure(text, "inner-start");
     INFO(text);
     REQUIRE_FALSE(buildable(s));
-    const RepairResult r = repair_structure(s, {}, exact());
-    check_repaired(s, r);
-    CHECK(r.changes.size() == 1);
-    for (const auto& [key, value] : r.statistics.extra)
-      if (key == "cycle_cuts") cuts += value;
+    // With and without a first repair in hand before the search for the fewest: the solver's
+    // calls differ, the answer does not.
+    for (const std::uint64_t first : {std::uint64_t{0}, RepairOptions{}.repair_in_hand_conflicts}) {
+      RepairOptions options;
+      options.repair_in_hand_conflicts = first;
+      const RepairResult r = repair_structure(s, options, exact());
+      check_repaired(s, r);
+      CHECK(r.changes.size() == 1);
+      if (first == 0) cuts += r.statistics.extra_value("cycle_cuts");
+    }
   }
-  CHECK(cuts >= 1);  // the lazy cuts were exercised (one on the second, with CaDiCaL 1.5.3)
+  // The lazy cuts were exercised (one on the second without a first repair, CaDiCaL 1.5.3).
+  CHECK(cuts >= 1);
 }
 
 TEST_CASE("repair: direction, keep, limits and bad input", "[repair]") {
@@ -402,4 +409,73 @@ TEST_CASE("repair: height_changes and describe", "[repair]") {
   REQUIRE(changes.size() == 1);
   CHECK(describe(a, changes[0]) == "(1,1): 3 -> 2");
   CHECK_THROWS_AS(height_changes(a, Structure(2, 2)), std::invalid_argument);
+}
+
+TEST_CASE("repair --allow-add: a hole made a location bridges the corner of a moat", "[repair]") {
+  // The keep's ring cannot be built (a sinkless ring: straight sides, corners without another
+  // way out); no height change fixes that, a bridge to a corner does.
+  const Structure moat = parse_structure(
+      "1S 1 1 1 1 1 1\n"
+      "1  . . 1 . . 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . 1 1 1 1 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . . . . . 1\n"
+      "1  1 1 1 1 1 1E\n",
+      "moat");
+  REQUIRE_FALSE(buildable(moat));
+  RepairOptions heights_only;
+  CHECK(repair_structure(moat, heights_only, exact()).status == RepairStatus::none_within_limit);
+  RepairOptions add;
+  add.allow_add = true;
+  const RepairResult r = repair_structure(moat, add, exact());
+  check_repaired(moat, r, add);
+  REQUIRE(r.changes.size() == 1);
+  CHECK(r.proved_fewest);
+  CHECK(r.changes.front().from == 0);
+  CHECK(r.changes.front().to == 1);
+  // It lies in the moat beside a corner of the keep's ring.
+  const Cell c = moat.cell(r.changes.front().location);
+  const bool beside_a_corner =
+      ((c.row == 1 || c.row == 5) && (c.col == 1 || c.col == 2 || c.col == 4 || c.col == 5)) ||
+      ((c.col == 1 || c.col == 5) && (c.row == 2 || c.row == 4));
+  CHECK(beside_a_corner);
+  // Lowering only never adds a location.
+  RepairOptions lower = add;
+  lower.direction = HeightChangeDirection::lower;
+  CHECK(repair_structure(moat, lower, exact()).status == RepairStatus::none_within_limit);
+}
+
+TEST_CASE("repair --allow-add --allow-remove: the fewest changes of any kind, as brute force",
+          "[repair]") {
+  Random random(31);
+  int checked = 0, additions = 0, removals = 0;
+  for (int trial = 0; trial < 900 && checked < 30; ++trial) {
+    const Structure s = random_corner_structure(random, 3, 3 + (trial % 2), 4);
+    if (!structure_problem(s).empty() || buildable(s)) continue;
+    RepairOptions options;
+    options.allow_add = true;
+    options.allow_remove = trial % 3 != 0;
+    options.max_changes = 2;
+    options.max_step = 1;
+    options.search = trial % 2 ? RepairSearch::linear : RepairSearch::core_guided;
+    INFO(format_structure(s) << "allow_remove " << options.allow_remove);
+    const RepairResult r = repair_structure(s, options, exact());
+    REQUIRE(r.status != RepairStatus::undecided);
+    if (r.status == RepairStatus::repaired) {
+      check_repaired(s, r, options);
+      CHECK(r.proved_fewest);
+      for (const HeightChange& change : r.changes) {
+        additions += change.from == 0;
+        removals += change.to == 0;
+      }
+      if (!r.changes.empty()) CHECK_FALSE(some_repair_within(s, r.changes.size() - 1, options));
+    } else {
+      CHECK_FALSE(some_repair_within(s, 2, options));
+    }
+    ++checked;
+  }
+  CHECK(checked == 30);
+  CHECK(additions > 0);
+  CHECK(removals > 0);
 }

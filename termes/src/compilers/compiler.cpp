@@ -73,6 +73,11 @@ std::optional<std::string> non_negative_seconds(std::string_view value) {
   return "a non-negative number of seconds";
 }
 
+std::optional<std::string> seconds_or_auto(std::string_view value) {
+  if (value == "auto" || !non_negative_seconds(value)) return std::nullopt;
+  return "a non-negative number of seconds, or auto";
+}
+
 const CompilerOption* find_option(const Compiler& compiler, std::string_view name) {
   for (const CompilerOption& option : compiler.declared_options())
     if (option.name == name) return &option;

@@ -47,8 +47,23 @@ std::vector<Height> candidate_heights(const Structure& structure, Index v,
                                       const std::vector<std::uint8_t>& keep) {
   const Height target = structure.height(v);
   std::vector<Height> candidates{target};
-  if (!structure.is_location(v) || structure.is_start(v) || structure.is_exit(v) ||
-      (!keep.empty() && keep[v]))
+  if (!structure.is_location(v)) {
+    // Adding a location adds bricks: not with "lower only".
+    if (!options.allow_add || options.direction == HeightChangeDirection::lower) return candidates;
+    // A hole that may become a location: as high as a neighbour's target, or one brick off,
+    // so that it can be entered from that neighbour.
+    for (const Direction d : all_directions)
+      if (const Index u = structure.neighbour(v, d); u != no_index)
+        for (std::int64_t delta = -1; delta <= 1; ++delta) {
+          const std::int64_t h = static_cast<std::int64_t>(structure.height(u)) + delta;
+          if (h >= 1 && h <= static_cast<std::int64_t>(max_height))
+            candidates.push_back(static_cast<Height>(h));
+        }
+    std::sort(candidates.begin() + 1, candidates.end());
+    candidates.erase(std::unique(candidates.begin() + 1, candidates.end()), candidates.end());
+    return candidates;
+  }
+  if (structure.is_start(v) || structure.is_exit(v) || (!keep.empty() && keep[v]))
     return candidates;
   std::vector<Height> others;
   const auto consider = [&](std::int64_t h) {
@@ -147,6 +162,11 @@ class RepairFormula {
         candidates_(candidates),
         encoding_(structure, encoding_options(face_switches)),
         solver_(std::make_unique<SatSolver>(&clock, "repair search")) {
+    // No bounded variable elimination: the search calls the solver hundreds of times under
+    // assumptions that change from call to call, and CaDiCaL eliminated and restored variables
+    // at every call. On 300 x 300 terrain the lower bound then reached 4 changes in 60 s, 12
+    // without elimination (docs/results.md, "Repair").
+    solver_->set_option("elim", 0);
     next_variable_ = encoding_.variable_count() + 1;
     first_height_variable_.assign(structure.cell_count(), 0);
     for (Index v = 0; v < structure.cell_count(); ++v)
@@ -155,15 +175,17 @@ class RepairFormula {
         next_variable_ += static_cast<int>(candidates_[v].size());
         unchanged_.push_back(first_height_variable_[v]);  // the target
       }
-    // Removable locations (candidate 0, last): the encoding's clauses hold only where the
-    // locations they concern remain.
+    // Cells that may be holes (candidate 0: a removable location, or a hole that may become a
+    // location): the encoding's clauses hold only where the locations they concern are there.
     std::vector<Literal> absent(structure.cell_count(), 0);
     bool removable = false;
-    for (Index v = 0; v < structure.cell_count(); ++v)
-      if (candidates_[v].size() > 1 && candidates_[v].back() == 0) {
-        absent[v] = height_literal(v, candidates_[v].size() - 1);
-        removable = true;
-      }
+    for (Index v = 0; v < structure.cell_count(); ++v) {
+      if (candidates_[v].size() < 2) continue;
+      const auto zero = std::find(candidates_[v].begin(), candidates_[v].end(), Height{0});
+      if (zero == candidates_[v].end()) continue;
+      absent[v] = height_literal(v, static_cast<std::size_t>(zero - candidates_[v].begin()));
+      removable = true;
+    }
     if (removable) encoding_.guard_by_presence(std::move(absent), next_variable_);
     written_ = encoding_.write(*solver_, &clock) && write_height_choices(clock) &&
                write_traversable_ways(clock);
@@ -366,35 +388,45 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     keep[v] = 1;
   }
   RepairResult result;
-  // The solver's progress reports (its conflicts) name the lower bound reached so far.
+  std::size_t best_changes = 0;  // of the repair in hand, if any
+  bool have_repair = false;
+  // The solver's progress reports (its conflicts) name the lower bound reached so far, and the
+  // repair in hand.
   CompileOptions limits = options.limits;
   std::string phase;
   if (options.limits.progress)
     limits.progress = [&](const CompileProgress& p) {
       CompileProgress named = p;
       if (p.phase == "repair search") {
-        phase = fmt::format("at least {} change{} needed; conflicts", result.lower_bound,
-                            result.lower_bound == 1 ? "" : "s");
+        phase = fmt::format("at least {} change{} needed{}; conflicts", result.lower_bound,
+                            result.lower_bound == 1 ? "" : "s",
+                            have_repair ? fmt::format(", {} found", best_changes) : "");
         named.phase = phase;
       }
       options.limits.progress(named);
     };
   StopCondition clock(limits);
   auto& stats = result.statistics;
-  if (!location_graph_connected(structure)) {
-    result.status = RepairStatus::none_within_limit;
-    result.reason =
-        "the locations fall apart into separate groups with no neighbouring pair between them; "
-        "no change of heights joins them";
-    return result;
-  }
   std::vector<std::vector<Height>> candidates(structure.cell_count());
   std::size_t candidate_count = 0;
-  for (Index v = 0; v < structure.cell_count(); ++v)
-    if (structure.is_location(v)) {
-      candidates[v] = candidate_heights(structure, v, options, keep);
-      candidate_count += candidates[v].size() - 1;
-    }
+  // With allow_add the formula is written for the structure with every hole that may become a
+  // location made one (at its first candidate height; heights enter only through the choices),
+  // and those cells may be absent, as removable locations may.
+  Structure encoded = structure;
+  for (Index v = 0; v < structure.cell_count(); ++v) {
+    candidates[v] = candidate_heights(structure, v, options, keep);
+    candidate_count += candidates[v].size() - 1;
+    if (!structure.is_location(v) && candidates[v].size() > 1)
+      encoded.set_height(v, candidates[v][1]);
+  }
+  if (!location_graph_connected(encoded)) {
+    result.status = RepairStatus::none_within_limit;
+    result.reason = fmt::format(
+        "the locations fall apart into separate groups with no neighbouring pair between them; "
+        "no change of heights joins them{}",
+        options.allow_add ? ", nor a location added beside one" : " (--allow-add may join them)");
+    return result;
+  }
 
   const auto begin = std::chrono::steady_clock::now();
   std::vector<std::vector<Literal>> cuts;  // cycle cuts
@@ -414,29 +446,205 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
     stats.nodes = formula ? formula->solver().conflicts() : 0;
     stats.seconds = seconds_since(begin);
   };
+  const std::string candidates_named = fmt::format(
+      "each change to a candidate height: within {} of the target or within one of a "
+      "neighbour's target{}{}{}",
+      options.max_step,
+      options.direction == HeightChangeDirection::any
+          ? ""
+          : fmt::format(", {} only", to_string(options.direction)),
+      options.allow_remove ? ", or removed" : "",
+      options.allow_add ? ", or a hole beside a location made one"
+                        : "; --allow-add also lets a hole become a location");
+
+  clock.report("encoding", 0, 0);
+  formula = std::make_unique<RepairFormula>(encoded, candidates, options.face_switches, clock);
+  encode_seconds = seconds_since(begin);
+  SatSolver& solver = formula->solver();
+  std::vector<Literal> changed;
+  for (const Literal l : formula->unchanged()) changed.push_back(-l);
+  const MapSatEncoding& encoding = formula->encoding();
+
+  // The repair of the solver's model, or nothing if its map has a directed cycle (then cut, for
+  // the next call; faces merged around absent cells have no cycle clauses). Throws if the
+  // model's map is not valid: the formula would be wrong.
+  struct Found {
+    Structure structure;
+    Map map;
+  };
+  const auto repair_of_model = [&]() -> std::optional<Found> {
+    Structure repaired = structure;
+    for (Index v = 0; v < structure.cell_count(); ++v)
+      if (candidates[v].size() > 1) repaired.set_height(v, formula->chosen_height(v));
+    Map map = encoding.decode(repaired, [&](Literal l) { return solver.value(l); });
+    if (encoding.guarded() || !encoding.roles_on_outer_face())
+      if (const auto cycle = find_directed_cycle(repaired, map)) {
+        cuts.push_back(encoding.cycle_cut(*cycle));
+        solver.add_clause(cuts.back());
+        return std::nullopt;
+      }
+    const ValidationReport report = validate_map(repaired, map);
+    if (!report.valid())
+      throw std::logic_error(
+          "repair: the formula's model is not a valid map of the repaired structure: " +
+          report.lines(1).front());
+    return Found{std::move(repaired), std::move(map)};
+  };
+  // Solves under `assumptions` until a model without a cycle, within `conflicts` per call (0:
+  // none) and the clock. Nothing if unsatisfiable or stopped (`outcome` says which).
+  const auto solve_for_repair = [&](const std::vector<Literal>& assumptions, int conflicts,
+                                    SatSolver::Outcome& outcome) -> std::optional<Found> {
+    for (;;) {
+      if (conflicts > 0) solver.limit_next_solve(conflicts);
+      ++solve_calls;
+      outcome = solver.solve(assumptions);
+      if (outcome != SatSolver::Outcome::satisfiable) return std::nullopt;
+      if (auto found = repair_of_model()) return found;
+    }
+  };
+  std::optional<Found> best;  // the repair in hand (not proved fewest)
+  const auto keep_if_better = [&](std::optional<Found> found) {
+    if (!found) return;
+    const std::size_t count = height_changes(structure, found->structure).size();
+    if (best && count >= best_changes) return;
+    best = std::move(found);
+    best_changes = count;
+    have_repair = true;
+  };
+
+  // The repair at the end: the independent check by the registry's exact compiler (within what
+  // is left of the time limit) and the result.
+  const auto finish = [&](Found found, bool proved) {
+    result.changes = height_changes(structure, found.structure);
+    result.proved_fewest = proved;
+    if (proved && result.changes.size() != result.lower_bound)
+      throw std::logic_error(fmt::format(
+          "repair: {} changes found where fewer than {} were proved impossible and at most {} "
+          "allowed",
+          result.changes.size(), result.lower_bound, result.lower_bound));
+    record();
+    formula.reset();                        // its memory, before exact runs
+    CompileOptions check = options.limits;  // without the progress display
+    // The checker's defaults, except that a verdict needs no explanation.
+    check.parameters.clear();
+    if (find_option(checker, "explain-seconds")) check.parameters.emplace("explain-seconds", "0");
+    check.progress = nullptr;
+    if (options.limits.time_limit_seconds > 0)
+      check.time_limit_seconds =
+          std::max(1e-3, options.limits.time_limit_seconds - clock.elapsed_seconds());
+    const auto check_begin = std::chrono::steady_clock::now();
+    Map map = std::move(found.map);
+    CompileResult checked = run_compiler(checker, found.structure, check);
+    if (checked.status == CompileStatus::unbuildable)
+      throw std::logic_error(fmt::format(
+          "repair: {} proved the repaired structure unbuildable, yet the validator accepted "
+          "the repair's map: {}",
+          checker.name(), checked.reason));
+    if (checked.status == CompileStatus::map) {
+      map = std::move(*checked.map);
+      result.reason = fmt::format(
+          "checked: {} found a map of the repaired structure, and the validator accepted it",
+          checker.name());
+    } else {
+      result.reason = fmt::format(
+          "the validator accepted the repair's map; {} did not finish its own check ({})",
+          checker.name(), checked.reason);
+    }
+    if (!proved)
+      result.reason = fmt::format(
+                          "{} while looking for fewer changes: not proved the fewest (no repair "
+                          "with fewer than {} changes exists; this one has {})\n",
+                          clock.reason(), result.lower_bound, result.changes.size()) +
+                      result.reason;
+    result.status = RepairStatus::repaired;
+    result.structure = std::move(found.structure);
+    result.map = std::move(map);
+    stats.extra.emplace_back("check_seconds", seconds_since(check_begin));
+    stats.seconds = seconds_since(begin);
+    return result;
+  };
+  // A repair in hand: any model under `kept` (nothing, or the locations of no core so far kept
+  // unchanged) is a repair; then smaller ones, by asking blocks of its changed locations back
+  // to their targets (halving the blocks, as in QuickXplain, Junker 2004), each call on the
+  // same small budget, and in all at most a quarter of the time limit.
+  const double repair_in_hand_until =
+      options.limits.time_limit_seconds > 0 ? options.limits.time_limit_seconds / 4 : 0;
+  const auto seek_repair_in_hand = [&](const std::vector<Literal>& kept) {
+    if (options.repair_in_hand_conflicts == 0) return;
+    const auto out_of_share = [&] {
+      return clock.should_stop_now(0) ||
+             (repair_in_hand_until > 0 && clock.elapsed_seconds() > repair_in_hand_until);
+    };
+    if (best && out_of_share()) return;
+    const int budget =
+        static_cast<int>(std::min<std::uint64_t>(options.repair_in_hand_conflicts, 1u << 30));
+    SatSolver::Outcome outcome;
+    // The first repair in hand may take longer than one budget: further budgets (the solver
+    // keeps what it learned) while the share of the time lasts, or, without a time limit, a
+    // few.
+    for (int round = 0; !best; ++round) {
+      keep_if_better(solve_for_repair(kept, budget, outcome));
+      if (best || outcome != SatSolver::Outcome::stopped || out_of_share()) break;
+      if (repair_in_hand_until == 0 && round >= 4) break;
+    }
+    if (!best) return;
+    const std::vector<Literal>& unchanged = formula->unchanged();
+    std::vector<std::size_t> changed_now;  // positions in `unchanged` changed in `best`
+    const auto gather = [&] {
+      changed_now.clear();
+      std::size_t j = 0;
+      for (Index v = 0; v < structure.cell_count(); ++v) {
+        if (candidates[v].size() < 2) continue;
+        if (best->structure.height(v) != structure.height(v)) changed_now.push_back(j);
+        ++j;
+      }
+    };
+    gather();
+    std::size_t block = std::max<std::size_t>(1, changed_now.size() / 2);
+    for (int calls = 0; calls < 256 && !changed_now.empty() && !out_of_share();) {
+      bool smaller = false;
+      for (std::size_t first = 0; first < changed_now.size() && calls < 256 && !out_of_share();
+           first += block) {
+        std::vector<std::uint8_t> back(unchanged.size(), 0);
+        for (std::size_t k = first; k < std::min(changed_now.size(), first + block); ++k)
+          back[changed_now[k]] = 1;
+        std::vector<Literal> assumptions;
+        std::size_t j = 0;
+        for (Index v = 0; v < structure.cell_count(); ++v) {
+          if (candidates[v].size() < 2) continue;
+          if (back[j] || best->structure.height(v) == structure.height(v))
+            assumptions.push_back(unchanged[j]);
+          ++j;
+        }
+        ++calls;
+        const std::size_t before = best_changes;
+        keep_if_better(solve_for_repair(assumptions, budget, outcome));
+        if (best_changes < before) {
+          smaller = true;
+          break;
+        }
+      }
+      if (smaller) {
+        gather();
+        block = std::min(block, std::max<std::size_t>(1, changed_now.size() / 2));
+      } else if (block > 1) {
+        block /= 2;
+      } else {
+        break;
+      }
+    }
+  };
+
+  // At a limit: the repair in hand if there is one, else undecided.
   const auto stopped = [&](const std::string& where) {
+    if (best) return finish(std::move(*best), false);
     result.status = RepairStatus::undecided;
     result.reason = fmt::format("{} {}; no repair with fewer than {} changes exists",
                                 clock.reason(), where, result.lower_bound);
     record();
     return result;
   };
-  const std::string candidates_named = fmt::format(
-      "each change to a candidate height: within {} of the target or within one of a "
-      "neighbour's target{}{}",
-      options.max_step,
-      options.direction == HeightChangeDirection::any
-          ? ""
-          : fmt::format(", {} only", to_string(options.direction)),
-      options.allow_remove ? ", or removed" : "");
-
-  clock.report("encoding", 0, 0);
-  formula = std::make_unique<RepairFormula>(structure, candidates, options.face_switches, clock);
-  encode_seconds = seconds_since(begin);
   if (!formula->written()) return stopped("while writing the repair formula");
-  SatSolver& solver = formula->solver();
-  std::vector<Literal> changed;
-  for (const Literal l : formula->unchanged()) changed.push_back(-l);
 
   // Linear search: one counter over every changed literal, bounded by "not more than K".
   std::size_t cap = options.max_changes ? *options.max_changes + 1 : 4;
@@ -456,6 +664,9 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
   const bool core_guided = options.search == RepairSearch::core_guided;
   if (core_guided) kept_unchanged = formula->unchanged();
 
+  // Some repair first, however many changes it makes, so that one can be written if the limit
+  // stops the search; made smaller, and replaced by better ones found between the cores.
+  if (core_guided) seek_repair_in_hand({});
   std::vector<Literal> assumptions;
   for (;;) {
     if (options.max_changes && result.lower_bound > *options.max_changes) {
@@ -466,6 +677,8 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
       record();
       return result;
     }
+    // The repair in hand is the fewest once the lower bound reaches it.
+    if (best && result.lower_bound == best_changes) return finish(std::move(*best), true);
     assumptions.clear();
     if (core_guided) {
       assumptions = kept_unchanged;
@@ -499,6 +712,7 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
       }
       ++result.lower_bound;
       if (!core_guided) continue;
+      const bool first_core_of_these = !best;
       std::vector<Literal> violated;
       for (const Literal a : core) {
         if (const auto it = std::find(kept_unchanged.begin(), kept_unchanged.end(), a);
@@ -525,69 +739,12 @@ RepairResult repair_structure(const Structure& structure, const RepairOptions& o
         ++counters;
         relaxations.push_back(std::move(r));
       }
+      // Until a repair is in hand, after every core; then now and then (its budget is small
+      // next to the search's).
+      if (first_core_of_these || result.lower_bound % 4 == 0) seek_repair_in_hand(kept_unchanged);
       continue;
     }
-    Structure repaired = structure;
-    for (Index v = 0; v < structure.cell_count(); ++v)
-      if (candidates[v].size() > 1) repaired.set_height(v, formula->chosen_height(v));
-    // Faces merged around removed locations have no cycle clauses: check every model then.
-    const MapSatEncoding& encoding = formula->encoding();
-    Map map = encoding.decode(repaired, [&](Literal l) { return solver.value(l); });
-    if (encoding.guarded() || !encoding.roles_on_outer_face())
-      if (const auto cycle = find_directed_cycle(repaired, map)) {
-        cuts.push_back(encoding.cycle_cut(*cycle));
-        solver.add_clause(cuts.back());
-        continue;
-      }
-    const ValidationReport report = validate_map(repaired, map);
-    if (!report.valid())
-      throw std::logic_error(
-          "repair: the formula's model is not a valid map of the repaired "
-          "structure: " +
-          report.lines(1).front());
-    result.changes = height_changes(structure, repaired);
-    if (result.changes.size() != result.lower_bound)
-      throw std::logic_error(fmt::format(
-          "repair: {} changes found where fewer than {} were proved impossible and at most {} "
-          "allowed",
-          result.changes.size(), result.lower_bound, result.lower_bound));
-    record();
-    formula.reset();  // its memory, before exact runs
-
-    // The independent check: the registry's exact compiler must find a map too.
-    CompileOptions check = options.limits;  // without the progress display
-    // The checker's defaults, except that a verdict needs no explanation.
-    check.parameters.clear();
-    if (find_option(checker, "explain-seconds")) check.parameters.emplace("explain-seconds", "0");
-    check.progress = nullptr;
-    if (options.limits.time_limit_seconds > 0)
-      check.time_limit_seconds =
-          std::max(1e-3, options.limits.time_limit_seconds - clock.elapsed_seconds());
-    const auto check_begin = std::chrono::steady_clock::now();
-    CompileResult checked = run_compiler(checker, repaired, check);
-    if (checked.status == CompileStatus::unbuildable)
-      throw std::logic_error(fmt::format(
-          "repair: {} proved the repaired structure unbuildable, yet the validator accepted "
-          "the repair's map: {}",
-          checker.name(), checked.reason));
-    if (checked.status == CompileStatus::map) {
-      map = std::move(*checked.map);
-      result.reason = fmt::format(
-          "checked: {} found a map of the repaired structure, and the "
-          "validator accepted it",
-          checker.name());
-    } else {
-      result.reason = fmt::format(
-          "the validator accepted the repair's map; {} did not finish "
-          "its own check ({})",
-          checker.name(), checked.reason);
-    }
-    result.status = RepairStatus::repaired;
-    result.structure = std::move(repaired);
-    result.map = std::move(map);
-    stats.extra.emplace_back("check_seconds", seconds_since(check_begin));
-    stats.seconds = seconds_since(begin);
-    return result;
+    if (auto found = repair_of_model()) return finish(std::move(*found), true);
   }
 }
 

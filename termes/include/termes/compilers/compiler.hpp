@@ -72,15 +72,27 @@ struct CompilerOption {
 std::string option_help(const CompilerOption& option);
 // A check for CompilerOption::check: a non-negative number of seconds.
 std::optional<std::string> non_negative_seconds(std::string_view value);
+// The same, or "auto".
+std::optional<std::string> seconds_or_auto(std::string_view value);
 
 struct CompileStatistics {
   std::uint64_t nodes = 0;     // search nodes / removal steps
   std::uint64_t failures = 0;  // dead ends (wipe-outs, backtracks, stuck frontiers)
   double seconds = 0;          // the compiler alone
+  // Of `seconds`, the time spent after the verdict on explaining it (shrinking the reason of
+  // "unbuildable" to a set of conflicting locations): seconds - explanation_seconds is the time
+  // of the decision itself.
+  double explanation_seconds = 0;
   double validation_seconds = 0;
   std::uint64_t peak_rss_kb = 0;  // of the whole process, at the end
   // Further counters particular to a compiler, e.g. {"connectivity_checks", 123}.
   std::vector<std::pair<std::string, double>> extra;
+  // The first counter of that name in `extra`, or `missing`.
+  double extra_value(std::string_view key, double missing = 0) const {
+    for (const auto& [name, value] : extra)
+      if (name == key) return value;
+    return missing;
+  }
 };
 
 struct CompileResult {

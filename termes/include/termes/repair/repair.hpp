@@ -59,6 +59,17 @@ struct RepairOptions {
   // more candidate. The faces merged around removed locations are then kept acyclic by lazy
   // cycle cuts (docs/compilers.md, "repair").
   bool allow_remove = false;
+  // A change may also turn a hole beside a location into a location (docs/compilers.md,
+  // "repair"): such a hole gets the candidate heights within one brick of a neighbour's target,
+  // and keeps 0 (staying a hole) as its target. Bridges a moat, joins an island. Not with
+  // direction lower (it adds bricks).
+  bool allow_add = false;
+  // A repair in hand while the core-guided search proves its lower bound: after each new core,
+  // the solver may spend this many conflicts on any repair that changes only locations met in
+  // cores so far, then on making the best such repair smaller. It is written if the time limit
+  // ends the search first (proved_fewest false), and the search stops once the lower bound
+  // reaches it. 0: none (and nothing is written at the limit).
+  std::uint64_t repair_in_hand_conflicts = 5000;
   RepairSearch search = RepairSearch::core_guided;
   // The implied face switch bounds of the encoding (on by default; a switch for measuring).
   bool face_switches = true;
@@ -76,7 +87,9 @@ struct HeightChange {
 };
 
 enum class RepairStatus {
-  repaired,           // `structure` is buildable and differs from the input in `changes` only
+  // `structure` is buildable and differs from the input in `changes` only; the fewest changes
+  // unless `proved_fewest` is false (the time limit ended the search first)
+  repaired,
   none_within_limit,  // proved: no repair with at most max_changes changes among the candidates
   undecided,          // a limit was reached
 };
@@ -87,14 +100,19 @@ struct RepairResult {
   std::optional<Structure> structure;  // repaired: the input with `changes` applied
   std::optional<Map> map;              // repaired: a valid map of `structure`
   std::vector<HeightChange> changes;   // in increasing location order; empty if buildable as is
-  // No repair with fewer changes exists (proved; with `repaired` equal to changes.size()).
+  // No repair with fewer changes exists (proved; with a proved repair equal to changes.size()).
   std::size_t lower_bound = 0;
+  // repaired: whether no repair with fewer changes exists. False when the time limit stopped the
+  // search with a repair in hand: then lower_bound < changes.size() is what was proved.
+  bool proved_fewest = false;
   std::string reason;  // none_within_limit and undecided: why; repaired: how the map was checked
   CompileStatistics statistics;
 };
 
-// The candidate heights of location v, its target first (only the target for the start, an
-// exit and a kept location), and 0 last if it may be removed. `keep` is RepairOptions::keep as a per-cell mark (may be empty).
+// The candidate heights of cell v, its target first (only the target for the start, an exit and
+// a kept location), and 0 last if it may be removed; for a hole beside a location with
+// allow_add, 0 first and then the heights within one brick of a neighbour's target (none
+// otherwise). `keep` is RepairOptions::keep as a per-cell mark (may be empty).
 std::vector<Height> candidate_heights(const Structure& structure, Index v,
                                       const RepairOptions& options,
                                       const std::vector<std::uint8_t>& keep);

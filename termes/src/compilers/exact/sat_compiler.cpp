@@ -56,10 +56,11 @@ const std::vector<CompilerOption>& sat_options() {
        {}},
       {"explain-seconds",
        "seconds for shrinking the reason of 'unbuildable' to a small set of conflicting "
-       "locations; 0: no shrinking",
+       "locations; 0: no shrinking; auto: 1 s or twice the decision's time, whichever is "
+       "longer",
        {},
-       "10",
-       non_negative_seconds,
+       "auto",
+       seconds_or_auto,
        {}}};
   return options;
 }
@@ -298,8 +299,12 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
     // The explanation's solver, with a selector per location, needs more memory than this
     // one (at 10^6 locations about 1.4 times): free this one first.
     solver.reset();
-    // Checked by run_compiler (non_negative_seconds).
-    const double explain_seconds = std::stod(std::string(sat_option(options, "explain-seconds")));
+    // Checked by run_compiler (seconds_or_auto). By default the explanation gets time in
+    // proportion to the decision, so that a verdict of milliseconds is not reported after
+    // seconds of shrinking.
+    const std::string_view asked = sat_option(options, "explain-seconds");
+    const double explain_seconds = asked == "auto" ? std::max(1.0, 2 * clock.elapsed_seconds())
+                                                   : std::stod(std::string(asked));
     if (explain_seconds > 0) {
       CompileOptions budget = options;
       budget.time_limit_seconds = explain_seconds;
@@ -324,7 +329,8 @@ CompileResult compile_with_face_encoding(const Structure& structure, const Compi
                           budget.time_limit_seconds);
         }
       }
-      stats.extra.emplace_back("explain_seconds", seconds_since(explain_begin));
+      stats.explanation_seconds = seconds_since(explain_begin);
+      stats.extra.emplace_back("explain_seconds", stats.explanation_seconds);
     }
     return result;
   }
