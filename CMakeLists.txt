@@ -38,9 +38,10 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
-# CaDiCaL (Debian libcadical-dev) ships a static library and one header, no CMake package.
-find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
-find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
+# CaDiCaL (Debian libcadical-dev) ships a static library and one header, no CMake package:
+# cmake/FindCaDiCaL.cmake finds it (and is installed for the package's users).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(CaDiCaL REQUIRED)
 # mimalloc replaces malloc in the programs that compile structures: CaDiCaL allocates every
 # clause and every watch list on its own, and glibc's per-block overhead and scattered freed
 # blocks cost about 15% of the peak memory at 10^6 locations, and time (docs/results.md, "The
@@ -48,9 +49,6 @@ find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
 if(TERMES_MIMALLOC)
   find_package(mimalloc 2 REQUIRED)
 endif()
-add_library(CaDiCaL::cadical UNKNOWN IMPORTED)
-set_target_properties(CaDiCaL::cadical PROPERTIES IMPORTED_LOCATION ${CADICAL_LIBRARY}
-                      INTERFACE_INCLUDE_DIRECTORIES ${CADICAL_INCLUDE_DIR})
 
 add_subdirectory(csp)
 add_subdirectory(termes)

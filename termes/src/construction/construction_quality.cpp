@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "optimization_methods.hpp"
 #include "termes/construction/optimization.hpp"
 
 namespace termes {
@@ -107,8 +108,10 @@ ConstructionAssessment assess_construction(const Structure& structure, const Map
   OptimizationOptions optimization;
   optimization.method = OptimizationMethod::projected_gradient;
   optimization.max_iterations = options.optimisation_iterations;
-  const OptimizationResult result =
-      optimize_transition_probabilities(objective, uniform, optimization);
+  // The projected gradient without the entry point that can also run SLSQP: the compilers
+  // link this file, and must not need NLopt (optimization_methods.hpp).
+  const OptimizationResult result = optimization_detail::optimize_with(
+      optimization_detail::run_projected_gradient, objective, uniform, optimization);
   a.uniform_objective = result.initial_objective;
   a.optimised_objective = result.objective;
   a.optimised = construction_quality(graph, structure, result.transition, options.robots);

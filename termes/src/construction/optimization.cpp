@@ -1,12 +1,12 @@
 #include "termes/construction/optimization.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <nlopt.hpp>
+
+#include "optimization_methods.hpp"
 
 namespace termes {
 
@@ -85,139 +85,9 @@ void project_block(std::span<double> x, double low) {
   x[largest] += 1.0 - sum;
 }
 
-class Clock {
- public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-  // True at most every 0.2 s.
-  bool report_due() {
-    const double now = seconds();
-    if (now - last_report_ < 0.2) return false;
-    last_report_ = now;
-    return true;
-  }
+}  // namespace
 
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  double last_report_ = 0;
-};
-
-struct MethodOutcome {
-  TransitionProbabilities transition;
-  std::uint64_t iterations = 0;
-  std::uint64_t evaluations = 0;
-  std::string stop_reason;
-};
-
-// SLSQP (Kraft 1988) through NLopt, as in Sec. 8: variables are the probabilities of edges whose
-// tail has two or more outgoing edges; bounds [P_min, 1 - (k - 1) P_min]; one equality
-// constraint per such tail.
-MethodOutcome run_slsqp(const VisitingObjective& objective, const TransitionProbabilities& start,
-                        const OptimizationOptions& options, Clock& clock) {
-  const TransitionGraph& graph = objective.graph();
-  std::vector<std::size_t> free_edges, tail_first;  // tail_first: offsets into free_edges
-  for (std::size_t v = 0; v < graph.node_count(); ++v) {
-    if (graph.out_degree(v) < 2) continue;
-    tail_first.push_back(free_edges.size());
-    for (std::size_t k = 0; k < graph.out_degree(v); ++k)
-      free_edges.push_back(graph.first_edge(v) + k);
-  }
-  tail_first.push_back(free_edges.size());
-  MethodOutcome outcome{start, 0, 0, "no free variables"};
-  if (free_edges.empty()) return outcome;
-
-  const std::size_t n = free_edges.size(), tails = tail_first.size() - 1;
-  std::vector<double> x(n), lower(n), upper(n);
-  for (std::size_t t = 0; t < tails; ++t)
-    for (std::size_t k = tail_first[t]; k < tail_first[t + 1]; ++k) {
-      const double degree = static_cast<double>(tail_first[t + 1] - tail_first[t]);
-      lower[k] = options.min_probability;
-      upper[k] = std::max(lower[k], 1.0 - (degree - 1.0) * options.min_probability);
-      // The projected start can lie a rounding step outside [lower, upper], which NLopt refuses.
-      x[k] = std::clamp(start[free_edges[k]], lower[k], upper[k]);
-    }
-
-  struct Context {
-    const VisitingObjective& objective;
-    const std::vector<std::size_t>& free_edges;
-    const std::vector<std::size_t>& tail_first;
-    const OptimizationOptions& options;
-    Clock& clock;
-    TransitionProbabilities full;
-    std::vector<double> gradient;
-    std::uint64_t evaluations = 0;
-  } context{objective,
-            free_edges,
-            tail_first,
-            options,
-            clock,
-            start,
-            std::vector<double>(graph.edge_count()),
-            0};
-
-  const auto objective_function = [](unsigned count, const double* values, double* gradient,
-                                     void* data) -> double {
-    auto& c = *static_cast<Context*>(data);
-    for (unsigned k = 0; k < count; ++k) c.full[c.free_edges[k]] = values[k];
-    const double j = c.objective.value_and_gradient(c.full, c.gradient);
-    if (gradient)
-      for (unsigned k = 0; k < count; ++k) gradient[k] = c.gradient[c.free_edges[k]];
-    ++c.evaluations;
-    if (c.options.progress && c.clock.report_due())
-      c.options.progress({c.evaluations, j, c.clock.seconds()});
-    return j;
-  };
-  const auto sums_to_one = [](unsigned constraints, double* result, unsigned count,
-                              const double* values, double* gradient, void* data) {
-    auto& c = *static_cast<Context*>(data);
-    if (gradient) std::fill(gradient, gradient + std::size_t{constraints} * count, 0.0);
-    for (unsigned t = 0; t < constraints; ++t) {
-      double sum = -1.0;
-      for (std::size_t k = c.tail_first[t]; k < c.tail_first[t + 1]; ++k) {
-        sum += values[k];
-        if (gradient) gradient[std::size_t{t} * count + k] = 1.0;
-      }
-      result[t] = sum;
-    }
-  };
-
-  nlopt::opt solver(nlopt::LD_SLSQP, static_cast<unsigned>(n));
-  solver.set_lower_bounds(lower);
-  solver.set_upper_bounds(upper);
-  solver.set_min_objective(objective_function, &context);
-  solver.add_equality_mconstraint(sums_to_one, &context, std::vector<double>(tails, 1e-12));
-  solver.set_ftol_rel(options.relative_tolerance);
-  solver.set_xtol_rel(options.relative_tolerance);
-  if (options.max_iterations > 0) solver.set_maxeval(static_cast<int>(options.max_iterations));
-  if (options.time_limit_seconds > 0) solver.set_maxtime(options.time_limit_seconds);
-
-  double final_value = 0;
-  try {
-    switch (solver.optimize(x, final_value)) {
-      case nlopt::MAXEVAL_REACHED:
-        outcome.stop_reason = "iteration limit";
-        break;
-      case nlopt::MAXTIME_REACHED:
-        outcome.stop_reason = "time limit";
-        break;
-      default:
-        outcome.stop_reason = "converged";
-        break;
-    }
-  } catch (const nlopt::roundoff_limited&) {
-    // SLSQP's line search cannot make progress at this precision: x is its best point.
-    outcome.stop_reason = "converged (roundoff limited)";
-  } catch (const std::runtime_error& e) {
-    // NLopt reports "more than iter SQP iterations" and similar as generic failures; x holds
-    // the last iterate, which the caller projects and compares with the start.
-    outcome.stop_reason = fmt::format("slsqp stopped: {}", e.what());
-  }
-  for (std::size_t k = 0; k < n; ++k) outcome.transition[free_edges[k]] = x[k];
-  outcome.evaluations = context.evaluations;
-  outcome.iterations = context.evaluations;
-  return outcome;
-}
+namespace optimization_detail {
 
 // Projected gradient in the metric that scales the simplex of tail j by 1 / P_j: the step on
 // edge j->i is then dJ/dp_ji / P_j = lambda_i, which does not vanish at rarely visited locations
@@ -324,7 +194,7 @@ MethodOutcome run_projected_gradient(const VisitingObjective& objective,
   return outcome;
 }
 
-}  // namespace
+}  // namespace optimization_detail
 
 TransitionProbabilities project_onto_constraints(const TransitionGraph& graph,
                                                  std::span<const double> transition,
@@ -340,18 +210,18 @@ TransitionProbabilities project_onto_constraints(const TransitionGraph& graph,
   return projected;
 }
 
-OptimizationResult optimize_transition_probabilities(const VisitingObjective& objective,
-                                                     std::span<const double> initial,
-                                                     const OptimizationOptions& options) {
+namespace optimization_detail {
+
+OptimizationResult optimize_with(Method method, const VisitingObjective& objective,
+                                 std::span<const double> initial,
+                                 const OptimizationOptions& options) {
   Clock clock;
   const TransitionGraph& graph = objective.graph();
   const TransitionProbabilities start =
       project_onto_constraints(graph, initial, options.min_probability);
   OptimizationResult result;
   result.initial_objective = objective.value(start);
-  MethodOutcome outcome = options.method == OptimizationMethod::slsqp
-                              ? run_slsqp(objective, start, options, clock)
-                              : run_projected_gradient(objective, start, options, clock);
+  MethodOutcome outcome = method(objective, start, options, clock);
   // SLSQP may end slightly off its equality constraints; the projection restores them exactly.
   result.transition = project_onto_constraints(graph, outcome.transition, options.min_probability);
   result.objective = objective.value(result.transition);
@@ -366,5 +236,7 @@ OptimizationResult optimize_transition_probabilities(const VisitingObjective& ob
   result.seconds = clock.seconds();
   return result;
 }
+
+}  // namespace optimization_detail
 
 }  // namespace termes
