@@ -15,6 +15,7 @@ option(TERMES_WERROR "Treat compiler warnings as errors" OFF)
 option(TERMES_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TERMES_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see the fuzz preset)" OFF)
 option(TERMES_PYTHON "Build the Python module `termes` (pybind11; see docs/python.md)" ON)
+option(TERMES_PACKAGING_TESTS "Test the installed package, the Debian packages, pip install and the fig4 run on Slurm (they need the whole build; off in the asan preset)" ON)
 option(TERMES_MIMALLOC "Link termes and termes-bench with mimalloc (Debian libmimalloc-dev) in place of glibc's malloc" ON)
 
 # The Python module is a shared object that links the static libraries of the project, so
@@ -77,3 +78,6 @@ endif()
 if(TERMES_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# What `cmake --install` installs and the CMake package termes (cmake/install.cmake).
+include(cmake/install.cmake)

@@ -38,3 +38,45 @@ endif()
 add_test(NAME test_names_have_no_semicolons
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+
+# The installed package as its users see it (cmake/install.cmake, tests/consumer): the build
+# installed into a prefix in the build folder, and the consumer project, a CMake project of its
+# own, configured against it from scratch, built and run (its own ctest), three ways. Packages a
+# library must not need are made unfindable (CMAKE_DISABLE_FIND_PACKAGE_...): the compilers
+# build without Eigen and NLopt, the engine without any package at all, also as
+# add_subdirectory(csp) of another project.
+if(TERMES_PACKAGING_TESTS)
+  set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix)
+  add_test(NAME install_to_prefix
+           COMMAND sh -c "rm -rf \"$1\" && \"$0\" --install \"$2\" --prefix \"$1\" >/dev/null"
+                   ${CMAKE_COMMAND} ${consumer_prefix} ${PROJECT_BINARY_DIR})
+  set_tests_properties(install_to_prefix PROPERTIES FIXTURES_SETUP termes_installed)
+
+  # Without optimisation (no build type): the programs are small, and the engine's sources
+  # compile faster for add_subdirectory(csp).
+  set(consumer_common -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                      -DCMAKE_CXX_FLAGS=-Wall\ -Wextra\ -Wpedantic\ -Werror)
+  set(consumer_without_outside_packages)
+  foreach(package Boost fmt nlohmann_json Eigen3 NLopt CaDiCaL)
+    list(APPEND consumer_without_outside_packages -DCMAKE_DISABLE_FIND_PACKAGE_${package}=ON)
+  endforeach()
+  set(consumer_installed_options -DCMAKE_PREFIX_PATH=${consumer_prefix}
+      -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON)
+  set(consumer_csp_only_options -DCMAKE_PREFIX_PATH=${consumer_prefix}
+      -DCONSUMER_WITH_COMPILERS=OFF ${consumer_without_outside_packages})
+  set(consumer_csp_add_subdirectory_options -DCONSUMER_CSP_SOURCE_DIR=${PROJECT_SOURCE_DIR}/csp
+      -DCONSUMER_WITH_COMPILERS=OFF ${consumer_without_outside_packages})
+  foreach(variant installed csp_only csp_add_subdirectory)
+    set(folder ${CMAKE_CURRENT_BINARY_DIR}/consumer/${variant})
+    add_test(NAME consumer_${variant}
+             COMMAND sh -c "rm -rf \"$0\" && exec \"$@\"" ${folder}
+                     ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                     ${folder} --build-generator ${CMAKE_GENERATOR}
+                     --build-options ${consumer_common} ${consumer_${variant}_options}
+                     --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+    set_tests_properties(consumer_${variant} PROPERTIES TIMEOUT 300)
+    if(NOT variant STREQUAL "csp_add_subdirectory")
+      set_tests_properties(consumer_${variant} PROPERTIES FIXTURES_REQUIRED termes_installed)
+    endif()
+  endforeach()
+endif()
