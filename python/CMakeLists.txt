@@ -31,6 +31,28 @@ foreach(source ${termes_python_sources})
   configure_file(${source} ${CMAKE_CURRENT_BINARY_DIR}/termes/${name} COPYONLY)
 endforeach()
 
+# Which interpreter the extension is for, so that termes/_loading.py can say so to one that
+# cannot load it.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/termes/_build_info.py CONTENT
+"# Written by the build (python/CMakeLists.txt): the interpreter the extension was built for.
+python_version = \"${Python3_VERSION}\"
+python_executable = \"${Python3_EXECUTABLE}\"
+extension_file = \"$<TARGET_FILE_NAME:termes_python>\"
+")
+
+# The Debian package python3-termes depends on this minor version of Python (packaging/).
+set_property(GLOBAL PROPERTY TERMES_PYTHON_VERSION
+             ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR})
+
+# Installed (component python; the Debian package python3-termes, packaging/) where Debian's
+# python3 finds it. `pip install ./python` is the other way (build_backend/, docs/python.md).
+set(TERMES_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the package termes, relative to the prefix")
+install(TARGETS termes_python LIBRARY DESTINATION ${TERMES_PYTHON_INSTALL_DIR}/termes
+        COMPONENT python)
+install(FILES ${termes_python_sources} ${CMAKE_CURRENT_BINARY_DIR}/termes/_build_info.py
+        DESTINATION ${TERMES_PYTHON_INSTALL_DIR}/termes COMPONENT python)
+
 if(TERMES_BUILD_TESTS)
   # pytest writes its cache into the build folder, never into the sources.
   add_test(NAME python_tests
@@ -40,4 +62,14 @@ if(TERMES_BUILD_TESTS)
   set_tests_properties(python_tests PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1"
     LABELS python)
+endif()
+
+if(TERMES_BUILD_TESTS AND TERMES_PACKAGING_TESTS)
+  # `pip install ./python` into a fresh virtual environment, without a package index, and the
+  # module imported from outside the repository (tests/install/pip_install.sh).
+  add_test(NAME python_pip_install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/pip_install.sh ${Python3_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip-install)
+  set_tests_properties(python_pip_install PROPERTIES TIMEOUT 300 LABELS python
+                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -5,7 +5,9 @@ A thin Python layer over the C++ libraries of the project (docs/python.md): the 
 parameters of the compilers, networkx graphs, writing files).
 """
 
-from . import _termes
+from ._loading import load_extension as _load_extension
+
+_termes = _load_extension()  # numpy and the C++ extension, or an ImportError saying what to do
 from ._termes import (  # noqa: F401  (re-exported API)
     Generated,
     InputError,
