@@ -79,5 +79,7 @@ if(TERMES_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# What `cmake --install` installs and the CMake package termes (cmake/install.cmake).
+# What `cmake --install` installs and the CMake package termes (cmake/install.cmake); man pages,
+# bash completion and the Debian packages of `cpack -G DEB` (packaging/).
 include(cmake/install.cmake)
+add_subdirectory(packaging)
