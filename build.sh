@@ -14,11 +14,13 @@ cd "$(dirname "$0")"
 # Chromium, in which the browser test checks the replay page and the isometric pictures
 # (docs/visual.md), and clang-format, whose test checks the layout of .clang-format; python3-venv
 # for the test of `pip install ./python`, help2man for the man pages and dpkg-dev for the
-# Debian packages of `cpack -G DEB` (packaging/).
+# Debian packages of `cpack -G DEB` (packaging/); munge and Slurm, on which a test runs the
+# fig4 job array (tests/slurm).
 packages=(build-essential cmake ninja-build libboost-graph-dev libeigen3-dev catch2 libfmt-dev libcli11-dev
           nlohmann-json3-dev libnlopt-cxx-dev libcadical-dev libmimalloc-dev gnuplot-nox
           pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-networkx
-          librsvg2-bin chromium clang-format python3-venv help2man dpkg-dev)
+          librsvg2-bin chromium clang-format python3-venv help2man dpkg-dev
+          munge slurmctld slurmd slurm-client)
 
 # What ./build.sh sanitizers needs on top: clang++ with libFuzzer and the sanitizer runtimes,
 # llvm-symbolizer for readable stack traces, and lld, the linker of the asan and fuzz presets

@@ -80,3 +80,13 @@ if(TERMES_PACKAGING_TESTS)
     endif()
   endforeach()
 endif()
+
+# bench/fig4/slurm-array.sh on a one-node Slurm cluster started and stopped by the test
+# (tests/slurm/fig4_on_slurm.sh; skipped, exit 77, where Slurm cannot start). It occupies the
+# machine's cores while it runs, so it runs alone.
+if(TERMES_PACKAGING_TESTS)
+  add_test(NAME fig4_on_slurm
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/fig4_on_slurm.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:termes-bench> ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+  set_tests_properties(fig4_on_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

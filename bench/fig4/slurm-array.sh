@@ -5,6 +5,7 @@
 #
 #   sbatch bench/fig4/slurm-array.sh                 # from the repository, after building
 #   sbatch --array=1-8 bench/fig4/slurm-array.sh     # fewer, longer tasks
+#   sbatch bench/fig4/slurm-array.sh --quick         # arguments go to termes-bench
 #
 # Afterwards (the shards' CSVs need no merging: readers skip repeated headers):
 #   build/release/apps/termes-bench/termes-bench --summarize bench/results/fig4-full/shard-*.csv
@@ -31,4 +32,4 @@ mkdir -p "$output"
 # One run at a time per task (the measurement is single-threaded); a memory limit below the
 # job's, so that a runaway compiler is recorded as a crash instead of Slurm killing the task.
 "$bench" --experiment fig4 --shard "$task/$tasks" --memory-limit 7000 \
-  --csv "$output/shard-$task.csv"
+  --csv "$output/shard-$task.csv" "$@"
