@@ -50,12 +50,16 @@ def load_extension():
         package = os.path.dirname(os.path.abspath(__file__))
         suffix = sysconfig.get_config_var("EXT_SUFFIX")
         info = _build_info()
-        if info is None:
+        found = sorted(name for name in os.listdir(package)
+                       if name.startswith("_termes.") and name.endswith(".so"))
+        if info is None and not found:
             built = (f"{package} is the package's source folder, which has no compiled "
                      "extension")
         else:
-            built = (f"the extension in {package} is {info.extension_file}, built for "
-                     f"{info.python_executable} (Python {info.python_version})")
+            built = f"{package} has {', '.join(found) or 'no compiled extension'}"
+            if info is not None:
+                built += (f", built as {info.extension_file} for {info.python_executable} "
+                          f"(Python {info.python_version})")
         raise ImportError(
             f"termes cannot load its C++ extension ({error}): {built}, and this interpreter, "
             f"{_interpreter()}, loads extensions named _termes{suffix}. {_HOW_TO_INSTALL}."

@@ -154,3 +154,31 @@ TEST_CASE("tutorial: the propagator gives the same timetables with fewer failure
         csp_test::sorted_solutions(pruning, options, &pruning_statistics));
   CHECK(pruning_statistics.failures < checking_statistics.failures);
 }
+
+TEST_CASE("tutorial: a solution's values are read by variable, stored or in the callback",
+          "[csp][tutorial]") {
+  csp::Model model = tutorial::make_timetable(false);
+  // Step 2 declared one variable per exam, in order: exam e is the variable of index e.
+  std::vector<csp::Variable> slot_of;
+  for (std::uint32_t e = 0; e < tutorial::exams.size(); ++e) {
+    slot_of.push_back(csp::Variable{e});
+    REQUIRE(model.name(slot_of.back()) == tutorial::exams[e]);
+  }
+  // Step 7: the stored solution holds the value of variable x at x.index.
+  std::vector<csp::Value> seen;
+  csp::SolveOptions options;
+  options.stored_solutions = 1;
+  options.on_solution = [&](const csp::DomainView& domains) {
+    for (const csp::Variable exam : slot_of) seen.push_back(domains.value(exam));
+    return false;  // the first timetable is enough
+  };
+  const csp::SolveResult result = csp::Solver(model).solve(options);
+  REQUIRE(result.solutions.size() == 1);
+  const csp::Solution& timetable = result.solutions[0];
+  std::vector<csp::Value> stored;
+  for (const csp::Variable exam : slot_of) stored.push_back(timetable[exam.index]);
+  CHECK(stored == seen);
+  CHECK(timetable[slot_of[0].index] < timetable[slot_of[3].index]);  // algebra before databases
+  for (const auto& [a, b] : tutorial::shared_students)
+    CHECK(timetable[slot_of[a].index] != timetable[slot_of[b].index]);
+}

@@ -35,7 +35,7 @@ cp -r "$site/termes" other/
 for module in other/termes/_termes.*.so; do mv "$module" other/termes/_termes.cpython-399-x86_64-linux-gnu.so; done
 message="$(PYTHONPATH="$PWD/other" "$venv" -c "import termes" 2>&1)" &&
   { echo "FAIL: termes imported with another interpreter's extension"; exit 1; }
-grep -q "termes cannot load its C++ extension" <<<"$message" && grep -q "built for" <<<"$message" ||
+grep -q "termes cannot load its C++ extension" <<<"$message" && grep -q "built as" <<<"$message" ||
   { echo "$message"; echo "FAIL: no message about the extension"; exit 1; }
 echo "another interpreter's extension: $(tail -n 1 <<<"$message" | cut -c1-150)..."
 
