@@ -100,7 +100,11 @@ def test_time_limit_stops_a_long_search():
 @pytest.mark.parametrize("compiler", ["edge-csp", "exact"])
 def test_ctrl_c_interrupts_compile(compiler):
     # Both run for more than 5 s on these structures; SIGINT after 0.5 s must stop them soon.
-    structure = termes.generate("terrain", 80 if compiler == "edge-csp" else 150).structure
+    # (exact: seed 2, about 8 s in its SAT phase; seed 1 it decides in 0.04 s by a certificate.)
+    if compiler == "edge-csp":
+        structure = termes.generate("terrain", 80).structure
+    else:
+        structure = termes.generate("terrain", 150, seed=2).structure
     # A shell without job control starts background commands with SIGINT ignored, and Python
     # then leaves it so; the test needs Python's usual handler.
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
