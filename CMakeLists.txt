@@ -15,6 +15,7 @@ option(TERMES_WERROR "Treat compiler warnings as errors" OFF)
 option(TERMES_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TERMES_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; see the fuzz preset)" OFF)
 option(TERMES_PYTHON "Build the Python module `termes` (pybind11; see docs/python.md)" ON)
+option(TERMES_PACKAGING_TESTS "Test the installed package, the Debian packages, pip install and the fig4 run on Slurm (they need the whole build; off in the asan preset)" ON)
 option(TERMES_MIMALLOC "Link termes and termes-bench with mimalloc (Debian libmimalloc-dev) in place of glibc's malloc" ON)
 
 # The Python module is a shared object that links the static libraries of the project, so
@@ -38,9 +39,10 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
-# CaDiCaL (Debian libcadical-dev) ships a static library and one header, no CMake package.
-find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
-find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
+# CaDiCaL (Debian libcadical-dev) ships a static library and one header, no CMake package:
+# cmake/FindCaDiCaL.cmake finds it (and is installed for the package's users).
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(CaDiCaL REQUIRED)
 # mimalloc replaces malloc in the programs that compile structures: CaDiCaL allocates every
 # clause and every watch list on its own, and glibc's per-block overhead and scattered freed
 # blocks cost about 15% of the peak memory at 10^6 locations, and time (docs/results.md, "The
@@ -48,9 +50,6 @@ find_library(CADICAL_LIBRARY NAMES cadical REQUIRED)
 if(TERMES_MIMALLOC)
   find_package(mimalloc 2 REQUIRED)
 endif()
-add_library(CaDiCaL::cadical UNKNOWN IMPORTED)
-set_target_properties(CaDiCaL::cadical PROPERTIES IMPORTED_LOCATION ${CADICAL_LIBRARY}
-                      INTERFACE_INCLUDE_DIRECTORIES ${CADICAL_INCLUDE_DIR})
 
 add_subdirectory(csp)
 add_subdirectory(termes)
@@ -79,3 +78,8 @@ endif()
 if(TERMES_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# What `cmake --install` installs and the CMake package termes (cmake/install.cmake); man pages,
+# bash completion and the Debian packages of `cpack -G DEB` (packaging/).
+include(cmake/install.cmake)
+add_subdirectory(packaging)
