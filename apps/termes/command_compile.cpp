@@ -1,5 +1,6 @@
 // `termes compile FILE [--compiler NAME] [--output FILE] [--format json|ascii|svg]
 //                      [--time-limit SECONDS]`: exit 0 map, 10 unbuildable, 11 undecided, 2 bad input.
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "termes/io/structure_format.hpp"
 #include "termes/model/input_error.hpp"
 #include "termes/model/validator.hpp"
+#include "termes/repair/repair.hpp"
 
 namespace termes::cli {
 
@@ -39,6 +41,8 @@ struct CompileCommand {
   std::map<std::string, std::string, std::less<>> flagged_options;
   bool quiet = false;
   bool statistics = false;
+  // After "unbuildable": seconds for finding a repair to suggest (termes repair --allow-add).
+  double suggest_seconds = 1;
   StructureInputOptions input;
 };
 
@@ -177,6 +181,15 @@ ExitStatus run_compile(const CompileCommand& command) {
     if (result.map) summary += "; validation: " + ValidationReport{}.summary();
     std::cerr << summary << '\n';
     if (!result.reason.empty()) std::cerr << result.reason << '\n';
+    // What a designer can change: a repair found within a small budget.
+    if (result.status == CompileStatus::unbuildable && command.suggest_seconds > 0) {
+      const auto begin = std::chrono::steady_clock::now();
+      if (const auto suggestion = suggest_repair(
+              structure, *builtin_compilers().find(default_compiler_name), command.suggest_seconds))
+        std::cerr << fmt::format(
+            "suggestion: {} (found in {:.2f} s)\n", suggestion->text,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+    }
     // How fast robots would build along this map (docs/simulation.md).
     if (result.map)
       std::cerr << describe(assess_construction(structure, *result.map), structure) << '\n';
@@ -216,6 +229,12 @@ Command add_compile_command(CLI::App& parent) {
       ->check(CLI::IsMember({"json", "ascii", "svg"}))
       ->capture_default_str();
   app->add_option("--time-limit", options->time_limit, "seconds; 0 means no limit")
+      ->check(front_end::non_negative_number())
+      ->capture_default_str();
+  app->add_option("--suggest-seconds", options->suggest_seconds,
+                  "when no map exists: seconds for finding the fewest changes that make the "
+                  "structure buildable (heights, holes made locations) to suggest, after the "
+                  "verdict and outside --time-limit; 0: no suggestion")
       ->check(front_end::non_negative_number())
       ->capture_default_str();
   app->add_option("--memory-limit", options->memory_limit_mb,

@@ -479,3 +479,52 @@ TEST_CASE("repair --allow-add --allow-remove: the fewest changes of any kind, as
   CHECK(additions > 0);
   CHECK(removals > 0);
 }
+
+TEST_CASE("repair at a limit: the repair in hand is returned, not proved the fewest", "[repair]") {
+  // Terrain whose first model, before any search for the fewest, changes many heights although
+  // the fewest changes are none. A node limit (the solver's conflicts) stops the search right
+  // after it: the repair in hand comes back, valid, with the lower bound proved by then.
+  GeneratorOptions g;
+  g.size = 24, g.seed = 4, g.holes = 0.1;
+  const Structure terrain = generate(Family::terrain, g).structure;
+  const RepairResult full = repair_structure(terrain, {}, exact());
+  check_repaired(terrain, full);
+  CHECK(full.proved_fewest);
+  int unproved = 0;
+  for (const std::uint64_t limit : {1, 2, 4}) {
+    RepairOptions stopped;
+    stopped.limits.node_limit = limit;
+    const RepairResult r = repair_structure(terrain, stopped, exact());
+    INFO("node limit " << limit);
+    REQUIRE(r.status == RepairStatus::repaired);
+    check_repaired(terrain, r, stopped);
+    if (r.proved_fewest) continue;
+    ++unproved;
+    CHECK(r.lower_bound < r.changes.size());
+    CHECK(r.changes.size() > full.changes.size());
+    CHECK_THAT(r.reason, Catch::Contains("not proved the fewest"));
+  }
+  CHECK(unproved > 0);
+}
+
+TEST_CASE("suggest_repair: one sentence with the command that makes it", "[repair]") {
+  const Structure moat = parse_structure(
+      "1S 1 1 1 1 1 1\n"
+      "1  . . 1 . . 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . 1 1 1 1 1\n"
+      "1  . 1 1 1 . 1\n"
+      "1  . . . . . 1\n"
+      "1  1 1 1 1 1 1E\n",
+      "moat");
+  const auto suggestion = suggest_repair(moat, exact(), 10);
+  REQUIRE(suggestion);
+  CHECK(suggestion->repair.changes.size() == 1);
+  CHECK_THAT(suggestion->text, Catch::StartsWith("changing (") &&
+                                   Catch::Contains("from a hole to height 1 makes it buildable") &&
+                                   Catch::EndsWith("termes repair --allow-add"));
+  // A structure that is buildable needs no suggestion.
+  CHECK_FALSE(suggest_repair(parse_structure("1S 1\n1 1E\n", "flat"), exact(), 10));
+  CHECK(describe_in_words(moat, {moat.index(2, 2), 1, 3}) == "(2,2) from height 1 to 3");
+  CHECK(describe_in_words(moat, {moat.index(2, 2), 1, 0}) == "(2,2) from height 1 to a hole");
+}

@@ -105,6 +105,45 @@ std::string describe(const Structure& structure, const HeightChange& change) {
                      change.to);
 }
 
+std::string describe_in_words(const Structure& structure, const HeightChange& change) {
+  const auto level = [](Height h) {
+    return h == 0 ? std::string("a hole") : fmt::format("height {}", h);
+  };
+  if (change.from != 0 && change.to != 0)
+    return fmt::format("{} from height {} to {}", format_cell(structure, change.location),
+                       change.from, change.to);
+  return fmt::format("{} from {} to {}", format_cell(structure, change.location),
+                     level(change.from), level(change.to));
+}
+
+std::optional<RepairSuggestion> suggest_repair(const Structure& structure, const Compiler& checker,
+                                               double seconds, const std::atomic<bool>* cancel) {
+  RepairOptions options;
+  options.allow_add = true;
+  options.limits.time_limit_seconds = seconds;
+  options.limits.cancel = cancel;
+  RepairResult repair = repair_structure(structure, options, checker);
+  if (repair.status != RepairStatus::repaired || repair.changes.empty()) return std::nullopt;
+  const std::size_t k = repair.changes.size();
+  constexpr std::size_t listed = 4;
+  std::string what;
+  for (std::size_t i = 0; i < k && i < listed; ++i)
+    what += (i == 0                                        ? ""
+             : i + 1 == std::min(k, listed) && k <= listed ? " and "
+                                                           : ", ") +
+            describe_in_words(structure, repair.changes[i]);
+  if (k > listed) what += fmt::format(" and {} more", k - listed);
+  const bool adds = std::any_of(repair.changes.begin(), repair.changes.end(),
+                                [](const HeightChange& c) { return c.from == 0; });
+  std::string text = fmt::format(
+      "changing {} makes it buildable ({}): termes repair{}", what,
+      repair.proved_fewest
+          ? (k == 1 ? "the fewest changes" : fmt::format("the fewest, {}", k))
+          : fmt::format("found within {:.3g} s; at least {} needed", seconds, repair.lower_bound),
+      adds ? " --allow-add" : "");
+  return RepairSuggestion{std::move(repair), std::move(text)};
+}
+
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t) {

@@ -15,6 +15,7 @@
 // repair with the minimum number of changes, and the unsatisfiable ones before it the proof.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -131,5 +132,20 @@ std::vector<HeightChange> height_changes(const Structure& original, const Struct
 
 // "(r,c): 3 -> 2".
 std::string describe(const Structure& structure, const HeightChange& change);
+// For designers: "(r,c) from height 3 to 2", "(r,c) from a hole to height 1", "(r,c) from
+// height 2 to a hole".
+std::string describe_in_words(const Structure& structure, const HeightChange& change);
+
+// What to change, for a designer told that a structure has no map: a repair found within
+// `seconds` (heights and holes made locations), as one sentence with the command that makes
+// it, e.g. "changing (12,30) from a hole to height 1 makes it buildable (the fewest changes):
+// termes repair --allow-add". Nothing if no repair was found in time.
+struct RepairSuggestion {
+  RepairResult repair;
+  std::string text;
+};
+std::optional<RepairSuggestion> suggest_repair(const Structure& structure, const Compiler& checker,
+                                               double seconds,
+                                               const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace termes

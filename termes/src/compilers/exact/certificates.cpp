@@ -58,13 +58,30 @@ std::optional<UnbuildabilityCertificate> check_connected(const Structure& s) {
   const std::vector<std::uint8_t> none(s.cell_count(), 0);
   const auto seen = reach(s, {s.start()}, none);
   for (Index i = 0; i < s.cell_count(); ++i)
-    if (s.is_location(i) && !seen[i])
+    if (s.is_location(i) && !seen[i]) {
+      // What walls the unreached part off: its edges to reached locations are cliffs (steps of
+      // two bricks or more); where it has none, holes alone part it from the rest.
+      std::size_t unreached = 0, cliffs = 0;
+      for (Index v = 0; v < s.cell_count(); ++v) {
+        if (!s.is_location(v) || seen[v]) continue;
+        ++unreached;
+        for (const Direction d : all_directions)
+          if (const Index u = s.neighbour(v, d); u != no_index && seen[u]) ++cliffs;
+      }
       return UnbuildabilityCertificate{
           CertificateKind::disconnected,
           {i, s.start()},
           fmt::format("{} cannot be reached from the start {} along traversable steps (height "
-                      "difference at most 1), so no map can satisfy Property 4",
-                      at(s, i), at(s, s.start()))};
+                      "difference at most 1), so no map can satisfy Property 4. {} location{} "
+                      "{} cut off {}",
+                      at(s, i), at(s, s.start()), unreached, unreached == 1 ? "" : "s",
+                      unreached == 1 ? "is" : "are",
+                      cliffs > 0 ? fmt::format("by a ring of cliffs ({} steep step{} to the rest; "
+                                               "a ramp across one would mend it)",
+                                               cliffs, cliffs == 1 ? "" : "s")
+                                 : std::string("by holes (no neighbour joins them to the rest; a "
+                                               "location in a hole between would)"))};
+    }
   return std::nullopt;
 }
 
@@ -175,8 +192,12 @@ std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s) {
     for (const Index e : s.exits()) side_sources.push_back(e);
   const auto seen = reach(s, side_sources, blocked);
   Index cut_off = no_index;
-  for (Index i = 0; i < s.cell_count() && cut_off == no_index; ++i)
-    if (s.is_location(i) && !blocked[i] && !seen[i]) cut_off = i;
+  std::size_t beyond = 0;  // the locations cut off
+  for (Index i = 0; i < s.cell_count(); ++i)
+    if (s.is_location(i) && !blocked[i] && !seen[i]) {
+      if (cut_off == no_index) cut_off = i;
+      ++beyond;
+    }
   const std::string what =
       cut == merged_exits ? std::string("the exits") : at(s, numbering.cell_of[cut]);
   const std::string from = cut_is_start          ? "the exits"
@@ -186,12 +207,18 @@ std::optional<UnbuildabilityCertificate> check_biconnected(const Structure& s) {
   if (cut_off != no_index) cells.push_back(cut_off);
   return UnbuildabilityCertificate{
       CertificateKind::cut_vertex, cells,
-      fmt::format("{} {} a cut vertex: without {}, {} is cut off from {} along traversable steps. "
-                  "A valid map is a bipolar orientation from the start to the exits, which needs "
-                  "the traversable graph plus an edge from the start to the exits to be "
-                  "2-connected (Lempel, Even, Cederbaum 1967)",
-                  what, cut == merged_exits ? "are" : "is", cut == merged_exits ? "them" : "it",
-                  cut_off != no_index ? at(s, cut_off) : std::string("a location"), from)};
+      fmt::format(
+          "{} {} a cut vertex: without {}, {} is cut off from {} along traversable steps. "
+          "A valid map is a bipolar orientation from the start to the exits, which needs "
+          "the traversable graph plus an edge from the start to the exits to be "
+          "2-connected (Lempel, Even, Cederbaum 1967). {}",
+          what, cut == merged_exits ? "are" : "is", cut == merged_exits ? "them" : "it",
+          cut_off != no_index ? at(s, cut_off) : std::string("a location"), from,
+          beyond > 0 ? fmt::format("The {} location{} there (an island, a pocket) {} "
+                                   "reached and left through {} alone; a second "
+                                   "traversable way in or out would mend it",
+                                   beyond, beyond == 1 ? "" : "s", beyond == 1 ? "is" : "are", what)
+                     : std::string())};
 }
 
 namespace {

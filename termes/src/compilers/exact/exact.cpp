@@ -203,18 +203,22 @@ class ExactCompiler final : public Compiler {
     const bool ask_csp_candidates =
         for_construction && structure.location_count() <= csp_candidate_limit;
     std::vector<Candidate> candidates;
-    if (for_construction) {
+    // The CSP compilers' maps (sat's too where a greedy map exists: otherwise the solver's map
+    // is phase 4's).
+    const auto add_csp_candidates = [&] {
+      for (const auto& [name, make] : csp_candidates) {
+        if (!greedy_found && std::string_view(name) == "sat") continue;
+        CompileResult found = make()->compile(structure, csp_candidate_options(options, clock));
+        if (found.status == CompileStatus::map) candidates.push_back({name, std::move(found)});
+      }
+    };
+    if (for_construction && greedy_found) {
       if (greedy.status == CompileStatus::map)
         candidates.push_back({"bfd_planar", std::move(greedy)});
       if (patient.status == CompileStatus::map)
         candidates.push_back({"greedy", std::move(patient)});
-      if (ask_csp_candidates)
-        for (const auto& [name, make] : csp_candidates) {
-          if (!greedy_found && std::string_view(name) == "sat") continue;
-          CompileResult found = make()->compile(structure, csp_candidate_options(options, clock));
-          if (found.status == CompileStatus::map) candidates.push_back({name, std::move(found)});
-        }
-      if (greedy_found) return faster_to_build(structure, std::move(candidates));
+      if (ask_csp_candidates) add_csp_candidates();
+      return faster_to_build(structure, std::move(candidates));
     }
 
     // 4. The face encoding on CaDiCaL decides the rest, within the limits.
@@ -223,10 +227,11 @@ class ExactCompiler final : public Compiler {
     result.statistics.nodes += greedy.statistics.nodes + patient.statistics.nodes;
     if (skipped_certificates)
       result.statistics.extra.emplace_back("certificates_skipped_for_time", 1);
-    if (result.status == CompileStatus::unbuildable || !ask_csp_candidates) return result;
-    // The solver's map (if it found one in time) competes with the CSP compilers' maps.
-    if (result.status == CompileStatus::map) candidates.push_back({"sat", std::move(result)});
-    if (candidates.empty()) return result;
+    // Only a map is compared with the CSP compilers' maps, asked for after the solver: an
+    // unbuildable structure costs no candidate.
+    if (result.status != CompileStatus::map || !ask_csp_candidates) return result;
+    candidates.push_back({"sat", std::move(result)});
+    add_csp_candidates();
     return faster_to_build(structure, std::move(candidates));
   }
 
