@@ -412,30 +412,33 @@ std::optional<UnbuildabilityCertificate> check_sinkless_rings(const Structure& s
             if (s.neighbour(f.head, f.back) == top.head && opposite(f.back) == ahead) break;
           }
           std::reverse(ring.begin(), ring.end());
-          std::size_t corners = 0;
+          // Its corners, where a way in or out would break it, named for the designer.
+          std::vector<Index> corners;
           for (std::size_t i = 0; i < ring.size(); ++i) {
             const Cell a = s.cell(ring[(i + ring.size() - 1) % ring.size()]);
             const Cell b = s.cell(ring[(i + 1) % ring.size()]);
-            corners += a.row != b.row && a.col != b.col;
+            if (a.row != b.row && a.col != b.col) corners.push_back(ring[i]);
           }
-          std::string cells;
-          for (std::size_t i = 0; i < ring.size() && i < 12; ++i) {
-            cells += ' ';
-            cells += at(s, ring[i]);
+          constexpr std::size_t listed = 8;
+          std::string named;
+          for (std::size_t i = 0; i < corners.size() && i < listed; ++i) {
+            named += i == 0 ? "" : " ";
+            named += at(s, corners[i]);
           }
-          if (ring.size() > 12) cells += " ...";
+          if (corners.size() > listed)
+            named += fmt::format(" and {} more", corners.size() - listed);
           const std::size_t length = ring.size();
           return UnbuildabilityCertificate{
               CertificateKind::sinkless_ring, std::move(ring),
               fmt::format(
-                  "the ring of {} locations through{} cannot be built: no location on it can "
-                  "receive from both of its ring neighbours (where the ring runs straight, "
+                  "the ring of {} locations with corners {} cannot be built: no location on it "
+                  "can receive from both of its ring neighbours (where the ring runs straight, "
                   "Property 2 forbids it; at its {} corners the location has no other traversable "
                   "neighbour to leave by; no exit lies on it), so every ring edge would point the "
                   "same way round, a directed cycle (Property 1). A traversable way into or out "
                   "of one of its corners (a bridge, a ramp, a location where a hole is) would "
                   "break it",
-                  length, cells, corners)};
+                  length, named, corners.size())};
         }
         state[d] = on_stack;
         stack.push_back({w, opposite(ahead), 0});
