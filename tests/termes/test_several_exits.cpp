@@ -120,14 +120,19 @@ TEST_CASE("fact 9: every valid map with 2-4 exits on the outer face is a model o
     MapSatEncoding probe(s, implied);
     on_outer_face += probe.exits_on_outer_face();
     rectangles += probe.rectangles_apply();
+    MapSatEncodingOptions traversable = implied;  // also on the faces of T
+    traversable.traversable_faces = true;
     for (const Map& map : valid) {
       REQUIRE(is_model(s, implied, map));
+      REQUIRE(is_model(s, traversable, map));
       ++maps;
     }
     // The verdicts: sat with its defaults, with the rectangles at once, and with no implied
     // clause at all, against the brute force (run_compiler validates every map).
-    for (const auto& [name, value] :
-         {std::pair{"rectangles", "deferred"}, {"rectangles", "at-once"}, {"implied", "none"}}) {
+    for (const auto& [name, value] : {std::pair{"rectangles", "deferred"},
+                                      {"rectangles", "at-once"},
+                                      {"implied", "traversable-faces"},
+                                      {"implied", "none"}}) {
       CompileOptions options;
       options.parameters.emplace("explain-seconds", "0");
       options.parameters.emplace(name, value);

@@ -36,6 +36,7 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
   face_count_ = faces.count();
   exits_on_outer_face_ = true;
   for (const Index e : structure.exits()) exits_on_outer_face_ &= on_outer_face(faces, e);
+  location_graph_faces_.exits_on_outer = exits_on_outer_face_;
   roles_on_outer_face_ = exits_on_outer_face_ && on_outer_face(faces, structure.start());
 
   std::size_t next = edges_->count() + 1;
@@ -45,6 +46,11 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
     // A face of T is one of G if all its darts bound the same face of G, of the same length.
     const LocationGraphFaces& t = traversable_faces_.faces.emplace(structure, *edges_, true);
     traversable_faces_.skip.assign(t.count(), 0);
+    // Fact 9 holds for T as for G: in a valid map T is connected, and every location but the
+    // start and the exits has a traversable way in and out and no opposite traversable inputs.
+    traversable_faces_.exits_on_outer = t.outer_face() != LocationGraphFaces::none;
+    for (const Index e : structure.exits())
+      traversable_faces_.exits_on_outer &= on_outer_face(t, e);
     for (LocationGraphFaces::Id f = 0; f < t.count(); ++f) {
       const std::span<const Dart> walk = t.walk(f);
       const LocationGraphFaces::Id g = faces.face_on_right_of(walk.front());
@@ -64,12 +70,12 @@ MapSatEncoding::MapSatEncoding(const Structure& structure, const MapSatEncodingO
   variable_count_ = static_cast<int>(next - 1);
 }
 
-unsigned MapSatEncoding::rising_angle_bound(const LocationGraphFaces& faces,
+unsigned MapSatEncoding::rising_angle_bound(const FaceSystem& system,
                                             LocationGraphFaces::Id f) const {
   const auto k = static_cast<unsigned>(structure_.exits().size());
-  // Fact 9: with every exit on the outer face of G, every inner face of G has exactly two
-  // switches in a valid map, however many exits there are. T's faces keep the weaker bound.
-  return of_location_graph(faces) && exits_on_outer_face_ && f != faces.outer_face() ? 1 : k;
+  // Fact 9: with every exit on the outer face (of G, or of T for T's faces), every inner face
+  // has exactly two switches in a valid map, however many exits there are.
+  return system.exits_on_outer && f != system.faces->outer_face() ? 1 : k;
 }
 
 void MapSatEncoding::allocate_auxiliaries(FaceSystem& system, std::size_t& next) const {
@@ -80,7 +86,7 @@ void MapSatEncoding::allocate_auxiliaries(FaceSystem& system, std::size_t& next)
   for (LocationGraphFaces::Id f = 0; f < faces.count(); ++f) {
     if (system.skip[f]) continue;
     system.auxiliary_start[f] = static_cast<int>(next);
-    next += directions * counter_variables(faces.walk(f).size(), rising_angle_bound(faces, f));
+    next += directions * counter_variables(faces.walk(f).size(), rising_angle_bound(system, f));
     if (next > static_cast<std::size_t>(std::numeric_limits<int>::max() / 2))
       throw std::length_error("the structure is too large for the SAT encoding");
   }
@@ -252,8 +258,8 @@ bool MapSatEncoding::write_faces(ClauseSink& sink, FaceSystem& system, StopCondi
   for (LocationGraphFaces::Id f = 0; f < system.faces->count(); ++f) {
     if (stop_now(stop, f)) return false;
     if (!system.skip[f])
-      write_face(sink, *system.faces, f,
-                 system.auxiliary_start.empty() ? 0 : system.auxiliary_start[f], agrees, clause);
+      write_face(sink, system, f, system.auxiliary_start.empty() ? 0 : system.auxiliary_start[f],
+                 agrees, clause);
   }
   guard_.clear();
   system.faces.reset();
@@ -340,13 +346,14 @@ void MapSatEncoding::write_location(ClauseSink& sink, Index v) const {
   }
 }
 
-void MapSatEncoding::write_face(ClauseSink& sink, const LocationGraphFaces& faces,
+void MapSatEncoding::write_face(ClauseSink& sink, const FaceSystem& system,
                                 LocationGraphFaces::Id f, int first_auxiliary,
                                 std::vector<Literal>& agrees, std::vector<Literal>& clause) const {
+  const LocationGraphFaces& faces = *system.faces;
   const std::span<const Dart> walk = faces.walk(f);
   // Only G's faces are guarded (traversable faces and selectors do not combine with absence).
   guard_.clear();
-  if (!face_present_.empty() && &faces == &*location_graph_faces_.faces && face_present_[f] != 0) {
+  if (!face_present_.empty() && &system == &location_graph_faces_ && face_present_[f] != 0) {
     // "All its locations present" implies the literal: a clause over the absence literals.
     clause.assign({face_present_[f]});
     for (const Dart d : walk)
@@ -371,8 +378,8 @@ void MapSatEncoding::write_face(ClauseSink& sink, const LocationGraphFaces& face
     }
   }
   if (!options_.face_switches) return;
-  const unsigned k = rising_angle_bound(faces, f);
-  if (k > 1 && f == faces.outer_face() && of_location_graph(faces) && exits_on_outer_face_)
+  const unsigned k = rising_angle_bound(system, f);
+  if (k > 1 && f == faces.outer_face() && system.exits_on_outer)
     write_outer_walk_sinks(sink, faces, agrees);
   if (2 * k >= walk.size()) return;
   if (walk.size() == 4) {

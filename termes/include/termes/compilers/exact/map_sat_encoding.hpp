@@ -182,20 +182,19 @@ class MapSatEncoding {
     std::optional<LocationGraphFaces> faces;
     std::vector<int> auxiliary_start;
     std::vector<std::uint8_t> skip;
+    // Every exit lies on the system's outer face (fact 9 applies to it).
+    bool exits_on_outer = false;
   };
   // The most rising angles face f of `faces` has in a valid map: the number of exits k, or 1 on
   // an inner face of G when every exit lies on the outer face (fact 9).
-  unsigned rising_angle_bound(const LocationGraphFaces& faces, LocationGraphFaces::Id f) const;
+  unsigned rising_angle_bound(const FaceSystem& system, LocationGraphFaces::Id f) const;
   // Numbers the counters' auxiliaries of `system` from *next on.
   void allocate_auxiliaries(FaceSystem& system, std::size_t& next) const;
   bool write_faces(ClauseSink& sink, FaceSystem& system, StopCondition* stop) const;
   // `agrees` and `clause` are scratch space, kept between faces.
-  void write_face(ClauseSink& sink, const LocationGraphFaces& faces, LocationGraphFaces::Id f,
+  void write_face(ClauseSink& sink, const FaceSystem& system, LocationGraphFaces::Id f,
                   int first_auxiliary, std::vector<Literal>& agrees,
                   std::vector<Literal>& clause) const;
-  bool of_location_graph(const LocationGraphFaces& faces) const {
-    return location_graph_faces_.faces && &faces == &*location_graph_faces_.faces;
-  }
   // Fact 9's binary clauses on the outer walk of G (`agrees`: its darts' literals).
   void write_outer_walk_sinks(ClauseSink& sink, const LocationGraphFaces& faces,
                               std::span<const Literal> agrees) const;
