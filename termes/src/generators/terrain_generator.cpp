@@ -243,6 +243,12 @@ class TerrainBuilder {
       if (broken.empty()) return;
       bool restored = false;
       for (const Index i : broken) restored |= restore_around(i, radius);
+      // Restoring the whole grid leaves only what the start, the exits and the holes beside them
+      // make: on a small grid they can leave a location with a single neighbour for good.
+      if (!restored && radius > 2 * n_)
+        throw std::invalid_argument(fmt::format(
+            "--exits {}: the {} x {} terrain has no room for that many exits where exits can be",
+            s_.exits().size(), n_, n_));
       radius = restored ? 1 : 2 * radius;
     }
   }

@@ -198,9 +198,9 @@ std::optional<Structure> receive_structure(int structure_fd) {
       // Compiling the family's smallest structure first pays them outside the measurement.
       GeneratorOptions smallest = generator_options(request);
       smallest.size = minimum_size(request.family);
-      // As many exits as the smallest grid has room for.
-      smallest.exits =
-          std::min(smallest.exits, most_exits(request.family, smallest.size, smallest.start));
+      // One exit: the smallest grids have no room for more everywhere, and the warm-up only
+      // has to run the compiler once.
+      smallest.exits = 1;
       run_compiler(*request.compiler, generate(request.family, smallest).structure, options);
     }
     restart_peak_rss();
