@@ -14,16 +14,8 @@ using termes::testing::termes_cli;
 using termes::testing::write_file;
 
 namespace {
-// A keep in a moat reached by bridges to the middle of two sides of its ring: no map (a
-// sinkless ring), mended by a location in the moat beside a corner of the ring.
-const char* moat =
-    "1S 1 1 1 1 1 1\n"
-    "1  . . 1 . . 1\n"
-    "1  . 1 1 1 . 1\n"
-    "1  . 1 1 1 1 1\n"
-    "1  . 1 1 1 . 1\n"
-    "1  . . . . . 1\n"
-    "1  1 1 1 1 1 1E\n";
+// A keep in a moat whose ring cannot be built, mended by a location in the moat.
+const std::string moat = TERMES_SOURCE_DIR "/docs/examples/moat.txt";
 }  // namespace
 
 TEST_CASE("termes generate: --exits and --start for every family, and castles", "[cli]") {
@@ -52,21 +44,20 @@ TEST_CASE("termes generate: --exits and --start for every family, and castles", 
 TEST_CASE("termes compile: a ring explained at once, and the repair that bridges it suggested",
           "[cli]") {
   const std::string dir = temporary_directory();
-  write_file(dir + "/moat.txt", moat);
-  const auto run = run_program(termes_cli + " compile " + dir + "/moat.txt");
+  const auto run = run_program(termes_cli + " compile " + moat);
   CHECK(run.status == 10);
   CHECK_THAT(run.err, Catch::Contains("the ring of") && Catch::Contains("corner"));
   CHECK_THAT(run.err, Catch::Contains("suggestion: changing (") &&
                           Catch::Contains("from a hole to height 1 makes it buildable") &&
                           Catch::Contains("termes repair --allow-add"));
   // --suggest-seconds 0: no suggestion.
-  const auto plain = run_program(termes_cli + " compile " + dir + "/moat.txt --suggest-seconds 0");
+  const auto plain = run_program(termes_cli + " compile " + moat + " --suggest-seconds 0");
   CHECK(plain.status == 10);
   CHECK_THAT(plain.err, !Catch::Contains("suggestion"));
 
   // The repair the suggestion names: exit 0, one addition, written and buildable.
-  const auto repaired = run_program(termes_cli + " repair " + dir + "/moat.txt --allow-add " +
-                                    "--output " + dir + "/fixed.txt");
+  const auto repaired = run_program(termes_cli + " repair " + moat + " --allow-add " + "--output " +
+                                    dir + "/fixed.txt");
   CHECK(repaired.status == 0);
   CHECK_THAT(repaired.err, Catch::Contains("1 change (proved the fewest)") &&
                                Catch::Contains(": 0 -> 1") && Catch::Contains("checked in"));
@@ -74,7 +65,7 @@ TEST_CASE("termes compile: a ring explained at once, and the repair that bridges
   CHECK(termes::run_compiler(*termes::builtin_compilers().find("exact"), fixed).status ==
         termes::CompileStatus::map);
   // Without --allow-add heights alone cannot mend it, and the message says what would.
-  const auto heights = run_program(termes_cli + " repair " + dir + "/moat.txt");
+  const auto heights = run_program(termes_cli + " repair " + moat);
   CHECK(heights.status == 10);
   CHECK_THAT(heights.err, Catch::Contains("--allow-add"));
 }

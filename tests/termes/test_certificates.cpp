@@ -128,14 +128,7 @@ TEST_CASE("a sinkless ring: a keep in a moat reached by bridges to the sides of 
   // The keep's outer ring runs straight along its sides (no location there may receive from
   // both ring neighbours) and its corners have no other neighbour: it would be a directed
   // cycle. The two bridges join it in the middle of two sides, so no cut vertex betrays it.
-  const Structure moat = parse(
-      "1S 1 1 1 1 1 1\n"
-      "1  . . 1 . . 1\n"
-      "1  . 1 1 1 . 1\n"
-      "1  . 1 1 1 1 1\n"
-      "1  . 1 1 1 . 1\n"
-      "1  . . . . . 1\n"
-      "1  1 1 1 1 1 1E\n");
+  const Structure moat = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/moat.txt");
   CHECK_FALSE(check_exits(moat));
   CHECK_FALSE(check_connected(moat));
   CHECK_FALSE(check_biconnected(moat));

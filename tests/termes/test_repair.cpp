@@ -414,15 +414,7 @@ TEST_CASE("repair: height_changes and describe", "[repair]") {
 TEST_CASE("repair --allow-add: a hole made a location bridges the corner of a moat", "[repair]") {
   // The keep's ring cannot be built (a sinkless ring: straight sides, corners without another
   // way out); no height change fixes that, a bridge to a corner does.
-  const Structure moat = parse_structure(
-      "1S 1 1 1 1 1 1\n"
-      "1  . . 1 . . 1\n"
-      "1  . 1 1 1 . 1\n"
-      "1  . 1 1 1 1 1\n"
-      "1  . 1 1 1 . 1\n"
-      "1  . . . . . 1\n"
-      "1  1 1 1 1 1 1E\n",
-      "moat");
+  const Structure moat = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/moat.txt");
   REQUIRE_FALSE(buildable(moat));
   RepairOptions heights_only;
   CHECK(repair_structure(moat, heights_only, exact()).status == RepairStatus::none_within_limit);
@@ -508,15 +500,7 @@ TEST_CASE("repair at a limit: the repair in hand is returned, not proved the few
 }
 
 TEST_CASE("suggest_repair: one sentence with the command that makes it", "[repair]") {
-  const Structure moat = parse_structure(
-      "1S 1 1 1 1 1 1\n"
-      "1  . . 1 . . 1\n"
-      "1  . 1 1 1 . 1\n"
-      "1  . 1 1 1 1 1\n"
-      "1  . 1 1 1 . 1\n"
-      "1  . . . . . 1\n"
-      "1  1 1 1 1 1 1E\n",
-      "moat");
+  const Structure moat = read_structure_file(TERMES_SOURCE_DIR "/docs/examples/moat.txt");
   const auto suggestion = suggest_repair(moat, exact(), 10);
   REQUIRE(suggestion);
   CHECK(suggestion->repair.changes.size() == 1);
